@@ -1,0 +1,235 @@
+//! Borrowed, zero-copy views of per-camera soft mattes: foreground probability per
+//! pixel, as 8-bit (0..=255 read as 0..=1) or f32 (0..=1), with any row stride.
+
+use crate::camera::Camera;
+use crate::error::{Error, Result};
+
+/// Pixel storage of a matte.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PixelFormat {
+    /// One byte per pixel, 255 = certainly foreground.
+    U8,
+    /// One f32 per pixel, in [0, 1].
+    F32,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Data<'a> {
+    U8(&'a [u8]),
+    F32(&'a [f32]),
+}
+
+/// A borrowed matte. `stride` is the distance between rows in pixels (elements), at
+/// least `width`. Construction checks that the buffer holds every row.
+#[derive(Clone, Copy, Debug)]
+pub struct MatteView<'a> {
+    data: Data<'a>,
+    width: u32,
+    height: u32,
+    stride: usize,
+}
+
+fn check_dims(len: usize, width: u32, height: u32, stride: usize) -> Result<()> {
+    if width == 0 || height == 0 {
+        return Err(Error::arg(
+            "matte",
+            format!("{width}x{height} pixels; expected a non-empty image"),
+        ));
+    }
+    if stride < width as usize {
+        return Err(Error::arg(
+            "stride",
+            format!("{stride} pixels is less than the width {width}; expected stride >= width"),
+        ));
+    }
+    let need = (height as usize - 1)
+        .checked_mul(stride)
+        .and_then(|v| v.checked_add(width as usize))
+        .ok_or_else(|| Error::arg("stride", format!("{stride} x {height} rows overflows")))?;
+    if len < need {
+        return Err(Error::arg(
+            "matte",
+            format!(
+                "buffer of {len} pixels is too small for {width}x{height} with stride {stride}; \
+                 expected at least {need}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+impl<'a> MatteView<'a> {
+    /// An 8-bit matte.
+    pub fn u8(data: &'a [u8], width: u32, height: u32, stride: usize) -> Result<Self> {
+        check_dims(data.len(), width, height, stride)?;
+        Ok(MatteView {
+            data: Data::U8(data),
+            width,
+            height,
+            stride,
+        })
+    }
+
+    /// An f32 matte. Values must lie in [0, 1]; the PVH reports any sampled value that
+    /// does not (NaN included) as an error rather than checking every pixel up front.
+    pub fn f32(data: &'a [f32], width: u32, height: u32, stride: usize) -> Result<Self> {
+        check_dims(data.len(), width, height, stride)?;
+        Ok(MatteView {
+            data: Data::F32(data),
+            width,
+            height,
+            stride,
+        })
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+    /// Row stride in pixels.
+    pub fn stride(&self) -> usize {
+        self.stride
+    }
+    /// Storage format.
+    pub fn format(&self) -> PixelFormat {
+        match self.data {
+            Data::U8(_) => PixelFormat::U8,
+            Data::F32(_) => PixelFormat::F32,
+        }
+    }
+
+    /// Check that this matte fits `camera`'s image size.
+    pub fn check_fits(&self, camera: &Camera) -> Result<()> {
+        if self.width != camera.width() || self.height != camera.height() {
+            return Err(Error::InvalidMatte {
+                camera: camera.name().to_owned(),
+                problem: format!(
+                    "{}x{} pixels; expected the camera's {}x{} (resize the rig with \
+                     Rig::resized if the mattes are scaled copies)",
+                    self.width,
+                    self.height,
+                    camera.width(),
+                    camera.height()
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// The probability at pixel (x, y), which must be inside the image.
+    #[inline]
+    pub fn get(&self, x: u32, y: u32) -> f32 {
+        let i = y as usize * self.stride + x as usize;
+        match self.data {
+            Data::U8(d) => d[i] as f32 * (1.0 / 255.0),
+            Data::F32(d) => d[i],
+        }
+    }
+
+    /// Bilinear sample at a sub-pixel position (pixel centres at integers). Positions
+    /// are clamped to the image, so the caller decides what "outside" means.
+    #[inline]
+    pub fn sample(&self, x: f32, y: f32) -> f32 {
+        let max_x = (self.width - 1) as f32;
+        let max_y = (self.height - 1) as f32;
+        let x = x.clamp(0.0, max_x);
+        let y = y.clamp(0.0, max_y);
+        let x0 = x as usize; // floor, x >= 0
+        let y0 = y as usize;
+        let fx = x - x0 as f32;
+        let fy = y - y0 as f32;
+        let x1 = (x0 + 1).min(self.width as usize - 1);
+        let y1 = (y0 + 1).min(self.height as usize - 1);
+        let r0 = y0 * self.stride;
+        let r1 = y1 * self.stride;
+        let (a, b, c, d) = match self.data {
+            Data::U8(p) => (
+                p[r0 + x0] as f32,
+                p[r0 + x1] as f32,
+                p[r1 + x0] as f32,
+                p[r1 + x1] as f32,
+            ),
+            Data::F32(p) => (p[r0 + x0], p[r0 + x1], p[r1 + x0], p[r1 + x1]),
+        };
+        let top = a + (b - a) * fx;
+        let bot = c + (d - c) * fx;
+        let v = top + (bot - top) * fy;
+        match self.data {
+            Data::U8(_) => v * (1.0 / 255.0),
+            Data::F32(_) => v,
+        }
+    }
+}
+
+/// An owned matte (f32, tightly packed), e.g. the output of background subtraction.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Matte {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Row-major probabilities in [0, 1], `width * height` of them.
+    pub data: Vec<f32>,
+}
+
+impl Matte {
+    /// An all-background matte.
+    pub fn zeros(width: u32, height: u32) -> Matte {
+        Matte {
+            width,
+            height,
+            data: vec![0.0; width as usize * height as usize],
+        }
+    }
+
+    /// Borrow as a view.
+    pub fn view(&self) -> MatteView<'_> {
+        MatteView {
+            data: Data::F32(&self.data),
+            width: self.width,
+            height: self.height,
+            stride: self.width as usize,
+        }
+    }
+
+    /// Quantise to 8 bits (for writing as an image).
+    pub fn to_u8(&self) -> Vec<u8> {
+        self.data
+            .iter()
+            .map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn strided_u8_sampling() {
+        // 3x2 image in a stride-4 buffer; the padding byte must never be read.
+        let buf = [0u8, 255, 0, 77, 255, 255, 255, 77];
+        let m = MatteView::u8(&buf, 3, 2, 4).unwrap();
+        assert_eq!(m.get(1, 0), 1.0);
+        assert!((m.sample(0.5, 0.0) - 0.5).abs() < 1e-6);
+        assert!((m.sample(0.0, 0.5) - 0.5).abs() < 1e-6);
+        assert!((m.sample(2.0, 0.0)).abs() < 1e-6);
+        assert!((m.sample(9.0, 9.0) - 1.0).abs() < 1e-6, "clamped to the corner");
+    }
+
+    #[test]
+    fn bad_dimensions() {
+        let buf = [0u8; 10];
+        let e = MatteView::u8(&buf, 4, 3, 4).unwrap_err();
+        assert!(matches!(e, Error::InvalidArgument { name: "matte", .. }));
+        assert!(e.to_string().contains("expected at least 12"), "{e}");
+        let e = MatteView::u8(&buf, 4, 2, 3).unwrap_err();
+        assert!(matches!(e, Error::InvalidArgument { name: "stride", .. }));
+        let e = MatteView::f32(&[], 0, 2, 3).unwrap_err();
+        assert!(e.to_string().contains("non-empty"), "{e}");
+    }
+}

@@ -1,0 +1,399 @@
+//! The probabilistic visual hull (PVH): for every voxel, project its centre into each
+//! camera (with distortion), sample that camera's matte bilinearly, and combine the
+//! views into an occupancy probability.
+//!
+//! **Why not the paper's eq. 4.** Trumble et al. print
+//! `p(v) = prod_c 1 / (1 + exp(p(v|c)))`, which *decreases* as the mattes grow more
+//! certain of foreground (and never exceeds 0.5^C): it cannot be what was meant. The
+//! default here is the plain product of the per-view probabilities, `prod_c I_c(x_c)`,
+//! the probabilistic form of silhouette carving (Grauman et al. 2003, with independent
+//! views).
+//!
+//! **Abstention.** A camera whose image does not contain the voxel's projection (or that
+//! the voxel is behind) gives no evidence: it abstains instead of carving. A voxel seen
+//! by fewer than [`PvhOptions::min_views`] cameras is empty.
+//!
+//! **Robust combination.** Real rigs have bad views: a mis-calibrated camera, a matte
+//! ruined by an exposure change. [`Combine::Robust`] drops, per voxel, the `tolerate`
+//! lowest per-view probabilities before taking the product, so up to `tolerate` cameras
+//! that disagree with the rest cannot carve the body away (at the price of a hull that
+//! is `tolerate` views looser).
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+
+use crate::camera::Camera;
+use crate::error::{Error, Result};
+use crate::grid::{Grid, Volume, MAX_RES};
+use crate::matte::{MatteView, PixelFormat};
+use crate::rig::Rig;
+
+/// Most disagreeing views [`Combine::Robust`] may tolerate.
+pub const MAX_TOLERATE: usize = 8;
+
+/// How per-view probabilities become one occupancy.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Combine {
+    /// Product of every seeing view's probability.
+    Product,
+    /// Product after dropping the `tolerate` lowest views (at most [`MAX_TOLERATE`]).
+    Robust {
+        /// How many views may disagree.
+        tolerate: usize,
+    },
+}
+
+/// PVH settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PvhOptions {
+    /// How views are combined.
+    pub combine: Combine,
+    /// A voxel seen by fewer cameras than this (after robust dropping) is empty. One
+    /// camera alone only says that a voxel lies on a foreground ray, so the default is 2.
+    pub min_views: usize,
+    /// Worker threads: 1 runs on the caller's thread; more run on rayon's current pool
+    /// (install a pool with that many threads around the call to bound it).
+    pub threads: usize,
+}
+
+impl Default for PvhOptions {
+    fn default() -> Self {
+        PvhOptions {
+            combine: Combine::Product,
+            min_views: 2,
+            threads: 2,
+        }
+    }
+}
+
+/// A camera reduced to what the inner loop needs, in f32.
+#[derive(Clone, Debug)]
+struct Proj {
+    fx: f32,
+    fy: f32,
+    cx: f32,
+    cy: f32,
+    skew: f32,
+    k1: f32,
+    k2: f32,
+    k3: f32,
+    p1: f32,
+    p2: f32,
+    valid_r2: f32,
+    max_u: f32,
+    max_v: f32,
+}
+
+impl Proj {
+    fn new(c: &Camera) -> Proj {
+        let k = c.intrinsics();
+        let d = c.distortion();
+        Proj {
+            fx: k.fx as f32,
+            fy: k.fy as f32,
+            cx: k.cx as f32,
+            cy: k.cy as f32,
+            skew: k.skew as f32,
+            k1: d.k1 as f32,
+            k2: d.k2 as f32,
+            k3: d.k3 as f32,
+            p1: d.p1 as f32,
+            p2: d.p2 as f32,
+            valid_r2: c.valid_radius_squared().min(f32::MAX as f64) as f32,
+            max_u: c.width() as f32 - 0.5,
+            max_v: c.height() as f32 - 0.5,
+        }
+    }
+
+    /// Camera-frame point to pixel, or None when it is not on the image.
+    #[inline(always)]
+    fn pixel(&self, p: [f32; 3]) -> Option<(f32, f32)> {
+        if p[2] <= 1e-6 {
+            return None;
+        }
+        let iz = 1.0 / p[2];
+        let x = p[0] * iz;
+        let y = p[1] * iz;
+        let r2 = x * x + y * y;
+        if r2 >= self.valid_r2 {
+            return None;
+        }
+        let radial = 1.0 + r2 * (self.k1 + r2 * (self.k2 + r2 * self.k3));
+        let xy2 = 2.0 * x * y;
+        let xd = x * radial + self.p1 * xy2 + self.p2 * (r2 + 2.0 * x * x);
+        let yd = y * radial + self.p1 * (r2 + 2.0 * y * y) + self.p2 * xy2;
+        let u = self.fx * xd + self.skew * yd + self.cx;
+        let v = self.fy * yd + self.cy;
+        if u >= -0.5 && v >= -0.5 && u <= self.max_u && v <= self.max_v {
+            Some((u, v))
+        } else {
+            None
+        }
+    }
+}
+
+/// Builds PVHs for one rig. Everything sized by the rig is prepared here, so a build
+/// allocates nothing but its output (and nothing at all with [`PvhBuilder::build_into`]).
+#[derive(Clone, Debug)]
+pub struct PvhBuilder {
+    cameras: Vec<Camera>,
+    proj: Vec<Proj>,
+    opts: PvhOptions,
+}
+
+/// Row geometry in one camera: camera-frame position of the row's first voxel and the
+/// step per voxel along x.
+#[derive(Clone, Copy)]
+struct RowCam {
+    p0: [f32; 3],
+    step: [f32; 3],
+}
+
+impl PvhBuilder {
+    /// Prepare for `rig` with `opts`.
+    pub fn new(rig: &Rig, opts: PvhOptions) -> Result<PvhBuilder> {
+        if let Combine::Robust { tolerate } = opts.combine {
+            if tolerate > MAX_TOLERATE {
+                return Err(Error::arg(
+                    "tolerate",
+                    format!("{tolerate}; expected at most {MAX_TOLERATE} disagreeing views"),
+                ));
+            }
+        }
+        if opts.min_views == 0 || opts.min_views > rig.len() {
+            return Err(Error::arg(
+                "min_views",
+                format!(
+                    "{}; expected 1..={} (the rig's camera count)",
+                    opts.min_views,
+                    rig.len()
+                ),
+            ));
+        }
+        if opts.threads == 0 {
+            return Err(Error::arg("threads", "0; expected at least 1"));
+        }
+        Ok(PvhBuilder {
+            cameras: rig.cameras().to_vec(),
+            proj: rig.cameras().iter().map(Proj::new).collect(),
+            opts,
+        })
+    }
+
+    /// The options in use.
+    pub fn options(&self) -> &PvhOptions {
+        &self.opts
+    }
+
+    /// Check mattes against the rig: one per camera, each of its camera's size.
+    pub fn check_mattes(&self, mattes: &[MatteView<'_>]) -> Result<()> {
+        if mattes.len() != self.cameras.len() {
+            return Err(Error::MatteCount {
+                expected: self.cameras.len(),
+                got: mattes.len(),
+            });
+        }
+        for (m, c) in mattes.iter().zip(&self.cameras) {
+            m.check_fits(c)?;
+        }
+        Ok(())
+    }
+
+    /// Build the PVH on `grid` into a new volume.
+    pub fn build(&self, grid: &Grid, mattes: &[MatteView<'_>]) -> Result<Volume> {
+        let mut v = Volume::zeros(*grid);
+        // A freshly made standard-layout array always has a contiguous slice.
+        let out = v
+            .data
+            .as_slice_mut()
+            .ok_or_else(|| Error::InvalidGrid("volume is not contiguous".into()))?;
+        self.build_into(grid, mattes, out)?;
+        Ok(v)
+    }
+
+    /// Build the PVH on `grid` into `out` (`res^3` values, `[k][j][i]`). Allocates
+    /// nothing. On error `out` holds partial results.
+    pub fn build_into(&self, grid: &Grid, mattes: &[MatteView<'_>], out: &mut [f32]) -> Result<()> {
+        self.check_mattes(mattes)?;
+        let n = grid.res();
+        if out.len() != grid.len() {
+            return Err(Error::arg(
+                "out",
+                format!("{} values; expected {} for a {n}^3 grid", out.len(), grid.len()),
+            ));
+        }
+        // First camera (index + 1) whose f32 matte gave a value outside [0, 1].
+        let bad = AtomicUsize::new(0);
+        let row = |(row_index, chunk): (usize, &mut [f32])| {
+            let j = row_index % n;
+            let k = row_index / n;
+            if let Some(cam) = self.process_row(grid, mattes, j, k, chunk) {
+                let _ = bad.compare_exchange(0, cam + 1, Ordering::Relaxed, Ordering::Relaxed);
+            }
+        };
+        if self.opts.threads <= 1 || n < 4 {
+            out.chunks_mut(n).enumerate().for_each(row);
+        } else {
+            out.par_chunks_mut(n).enumerate().for_each(row);
+        }
+        match bad.load(Ordering::Relaxed) {
+            0 => Ok(()),
+            c => Err(Error::InvalidMatte {
+                camera: self.cameras[c - 1].name().to_owned(),
+                problem: "holds values outside [0, 1] (NaN or out of range); expected \
+                          foreground probabilities"
+                    .into(),
+            }),
+        }
+    }
+
+    /// Fill one x-row. Returns the index of a camera whose matte gave an invalid value.
+    fn process_row(
+        &self,
+        grid: &Grid,
+        mattes: &[MatteView<'_>],
+        j: usize,
+        k: usize,
+        out: &mut [f32],
+    ) -> Option<usize> {
+        let n = out.len();
+        debug_assert!(n <= MAX_RES);
+        let start = grid.voxel_center(0, j, k);
+        let ax = grid.rotation() * nalgebra::Vector3::x() * grid.voxel_size();
+        let mut bad = None;
+        let mut views = [0u16; MAX_RES];
+        let views = &mut views[..n];
+        out.fill(1.0);
+        match self.opts.combine {
+            Combine::Product => {
+                for (ci, (cam, matte)) in self.cameras.iter().zip(mattes).enumerate() {
+                    let rc = row_cam(cam, &start, &ax);
+                    let pr = &self.proj[ci];
+                    let check = matte.format() == PixelFormat::F32;
+                    for i in 0..n {
+                        if out[i] == 0.0 {
+                            continue;
+                        }
+                        let fi = i as f32;
+                        let p = [
+                            rc.p0[0] + fi * rc.step[0],
+                            rc.p0[1] + fi * rc.step[1],
+                            rc.p0[2] + fi * rc.step[2],
+                        ];
+                        if let Some((u, v)) = pr.pixel(p) {
+                            let s = matte.sample(u, v);
+                            if check && !(0.0..=1.0).contains(&s) {
+                                bad.get_or_insert(ci);
+                                continue;
+                            }
+                            out[i] *= s;
+                            views[i] += 1;
+                        }
+                    }
+                }
+                let min = self.opts.min_views as u16;
+                for (o, v) in out.iter_mut().zip(views.iter()) {
+                    if *v < min {
+                        *o = 0.0;
+                    }
+                }
+            }
+            Combine::Robust { tolerate } => {
+                // Per voxel: the `tolerate` lowest values, ascending, kept out of the product.
+                let mut lows = [[0f32; MAX_TOLERATE]; MAX_RES];
+                let lows = &mut lows[..n];
+                let mut nlow = [0u8; MAX_RES];
+                let nlow = &mut nlow[..n];
+                for (ci, (cam, matte)) in self.cameras.iter().zip(mattes).enumerate() {
+                    let rc = row_cam(cam, &start, &ax);
+                    let pr = &self.proj[ci];
+                    let check = matte.format() == PixelFormat::F32;
+                    for i in 0..n {
+                        if out[i] == 0.0 {
+                            continue;
+                        }
+                        let fi = i as f32;
+                        let p = [
+                            rc.p0[0] + fi * rc.step[0],
+                            rc.p0[1] + fi * rc.step[1],
+                            rc.p0[2] + fi * rc.step[2],
+                        ];
+                        let Some((u, v)) = pr.pixel(p) else { continue };
+                        let s = matte.sample(u, v);
+                        if check && !(0.0..=1.0).contains(&s) {
+                            bad.get_or_insert(ci);
+                            continue;
+                        }
+                        views[i] += 1;
+                        let l = &mut lows[i];
+                        let m = nlow[i] as usize;
+                        if m < tolerate {
+                            insert_sorted(&mut l[..m + 1], s);
+                            nlow[i] += 1;
+                        } else if tolerate > 0 && s < l[tolerate - 1] {
+                            out[i] *= l[tolerate - 1];
+                            insert_sorted(&mut l[..tolerate], s);
+                        } else {
+                            out[i] *= s;
+                        }
+                    }
+                }
+                let min = self.opts.min_views;
+                for i in 0..n {
+                    let seen = views[i] as usize;
+                    if seen < min {
+                        out[i] = 0.0;
+                        continue;
+                    }
+                    // Drop as many low views as allowed while keeping `min` views.
+                    let drop = tolerate.min(seen - min);
+                    let kept = nlow[i] as usize;
+                    for &v in &lows[i][drop.min(kept)..kept] {
+                        out[i] *= v;
+                    }
+                }
+            }
+        }
+        bad
+    }
+}
+
+/// Insert `v` into the ascending slice whose last slot is free.
+#[inline]
+fn insert_sorted(l: &mut [f32], v: f32) {
+    let mut p = l.len() - 1;
+    while p > 0 && l[p - 1] > v {
+        l[p] = l[p - 1];
+        p -= 1;
+    }
+    l[p] = v;
+}
+
+#[inline]
+fn row_cam(cam: &Camera, start: &nalgebra::Point3<f64>, ax: &nalgebra::Vector3<f64>) -> RowCam {
+    let p0 = cam.world_to_camera(start);
+    let step = cam.rotation() * ax;
+    RowCam {
+        p0: [p0.x as f32, p0.y as f32, p0.z as f32],
+        step: [step.x as f32, step.y as f32, step.z as f32],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn insert_sorted_keeps_order() {
+        let mut l = [0.5, 0.7, 0.0];
+        insert_sorted(&mut l, 0.6);
+        assert_eq!(l, [0.5, 0.6, 0.7]);
+        let mut l = [0.5, 0.7, 0.0];
+        insert_sorted(&mut l, 0.1);
+        assert_eq!(l, [0.1, 0.5, 0.7]);
+        let mut l = [0.0];
+        insert_sorted(&mut l, 0.3);
+        assert_eq!(l, [0.3]);
+    }
+}
