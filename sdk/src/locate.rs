@@ -1,1 +1,244 @@
-//! (in progress)
+//! Finding the people: integrators often have no tracker, so pvhpose builds a coarse
+//! PVH of the whole capture volume, labels its connected components (26-connected,
+//! occupancy above a threshold), keeps those big enough to be a person, and returns a
+//! subject-centred box for each. The demo, the evaluation and the engine all centre
+//! their grids this way, and so does the data engine when it makes training samples.
+
+use nalgebra::{Point3, Vector3};
+
+use crate::error::{Error, Result};
+use crate::grid::{Grid, Volume};
+use crate::matte::MatteView;
+use crate::pvh::PvhBuilder;
+use crate::rig::{Aabb, Rig};
+
+/// Settings for [`Locator`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocateOptions {
+    /// Coarse voxel edge, metres. Raised automatically so that the coarse grid has at
+    /// most [`LocateOptions::max_res`] voxels a side.
+    pub voxel: f64,
+    /// Largest coarse grid side.
+    pub max_res: usize,
+    /// A voxel belongs to a person when its occupancy is at least this.
+    pub threshold: f32,
+    /// Components smaller than this (cubic metres) are noise, not people. A standing
+    /// adult's visual hull is 0.1-0.3 m^3; a hand-sized blob is under 0.005.
+    pub min_volume: f64,
+    /// Edge of the box returned for each person, metres (the network's box).
+    pub box_edge: f64,
+}
+
+impl Default for LocateOptions {
+    fn default() -> Self {
+        LocateOptions {
+            voxel: 0.05,
+            max_res: 128,
+            threshold: 0.5,
+            min_volume: 0.03,
+            box_edge: 2.2,
+        }
+    }
+}
+
+/// One person found in the capture volume.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Subject {
+    /// Occupancy-weighted centroid, world metres: the centre of the box to use.
+    pub center: Point3<f64>,
+    /// World axis-aligned bounds of the component's voxels (voxel extents included).
+    pub bounds: Aabb,
+    /// Extent along the rig's up axis, metres (how tall the hull is).
+    pub height: f64,
+    /// Volume of the component, cubic metres.
+    pub volume: f64,
+    /// Number of coarse voxels in the component.
+    pub voxels: usize,
+}
+
+impl Subject {
+    /// The subject-centred grid of `res` voxels a side with edge `edge`.
+    pub fn grid(&self, rig: &Rig, edge: f64, res: usize) -> Result<Grid> {
+        Grid::for_rig(rig, self.center, edge, res)
+    }
+}
+
+/// Finds people; holds the coarse grid and scratch buffers so that repeated calls
+/// reuse their memory.
+#[derive(Clone, Debug)]
+pub struct Locator {
+    builder: PvhBuilder,
+    grid: Grid,
+    opts: LocateOptions,
+    coarse: Vec<f32>,
+    labels: Vec<u32>,
+    stack: Vec<u32>,
+    up: Vector3<f64>,
+}
+
+impl Locator {
+    /// Prepare to search `rig`'s capture volume ([`Rig::capture_volume`]) using
+    /// `builder` (built for the same rig) for the coarse hull.
+    pub fn new(rig: &Rig, builder: PvhBuilder, opts: LocateOptions) -> Result<Locator> {
+        if !(opts.voxel.is_finite() && opts.voxel > 0.0) {
+            return Err(Error::arg(
+                "voxel",
+                format!("{}; expected a size > 0 in metres", opts.voxel),
+            ));
+        }
+        if !(opts.threshold > 0.0 && opts.threshold <= 1.0) {
+            return Err(Error::arg(
+                "threshold",
+                format!("{}; expected an occupancy in (0, 1]", opts.threshold),
+            ));
+        }
+        if !(opts.min_volume.is_finite() && opts.min_volume >= 0.0) {
+            return Err(Error::arg(
+                "min_volume",
+                format!("{}; expected cubic metres >= 0", opts.min_volume),
+            ));
+        }
+        if !(opts.box_edge.is_finite() && opts.box_edge > 0.0) {
+            return Err(Error::arg(
+                "box_edge",
+                format!("{}; expected metres > 0", opts.box_edge),
+            ));
+        }
+        if opts.max_res < 4 || opts.max_res > 512 {
+            return Err(Error::arg(
+                "max_res",
+                format!("{}; expected 4..=512", opts.max_res),
+            ));
+        }
+        let vol = rig.capture_volume();
+        let size = vol.size();
+        let edge = size.max();
+        let res = ((edge / opts.voxel).ceil() as usize).clamp(4, opts.max_res);
+        let grid = Grid::for_rig(rig, vol.center(), edge, res)?;
+        Ok(Locator {
+            builder,
+            grid,
+            opts,
+            coarse: vec![0.0; grid.len()],
+            labels: vec![0; grid.len()],
+            stack: Vec::with_capacity(1024),
+            up: rig.up().vector(),
+        })
+    }
+
+    /// The coarse grid searched.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// The coarse occupancy from the last call to [`Locator::find`].
+    pub fn coarse(&self) -> Result<Volume> {
+        let n = self.grid.res();
+        let data = ndarray::Array3::from_shape_vec((n, n, n), self.coarse.clone())
+            .map_err(|e| Error::InvalidGrid(e.to_string()))?;
+        Volume::from_data(self.grid, data)
+    }
+
+    /// Find the people seen by `mattes` (one per rig camera). Writes them into `out`,
+    /// largest first, and returns how many there are.
+    pub fn find(&mut self, mattes: &[MatteView<'_>], out: &mut Vec<Subject>) -> Result<usize> {
+        out.clear();
+        self.builder.build_into(&self.grid, mattes, &mut self.coarse)?;
+        let n = self.grid.res();
+        let v = self.grid.voxel_size();
+        let voxel_volume = v * v * v;
+        let min_voxels = (self.opts.min_volume / voxel_volume).ceil().max(1.0) as usize;
+        self.labels.fill(0);
+        let mut next = 0u32;
+        let idx = |i: usize, j: usize, k: usize| (k * n + j) * n + i;
+        for start in 0..self.coarse.len() {
+            if self.labels[start] != 0 || self.coarse[start] < self.opts.threshold {
+                continue;
+            }
+            next += 1;
+            self.stack.clear();
+            self.stack.push(start as u32);
+            self.labels[start] = next;
+            let mut count = 0usize;
+            let mut weight = 0.0f64;
+            let mut sum = Vector3::zeros();
+            let mut lo = [usize::MAX; 3];
+            let mut hi = [0usize; 3];
+            while let Some(c) = self.stack.pop() {
+                let c = c as usize;
+                let (i, j, k) = (c % n, (c / n) % n, c / (n * n));
+                let w = self.coarse[c] as f64;
+                count += 1;
+                weight += w;
+                sum += Vector3::new(i as f64, j as f64, k as f64) * w;
+                for (a, x) in [i, j, k].into_iter().enumerate() {
+                    lo[a] = lo[a].min(x);
+                    hi[a] = hi[a].max(x);
+                }
+                for dk in -1i64..=1 {
+                    for dj in -1i64..=1 {
+                        for di in -1i64..=1 {
+                            let (ni, nj, nk) = (i as i64 + di, j as i64 + dj, k as i64 + dk);
+                            if ni < 0
+                                || nj < 0
+                                || nk < 0
+                                || ni >= n as i64
+                                || nj >= n as i64
+                                || nk >= n as i64
+                            {
+                                continue;
+                            }
+                            let q = idx(ni as usize, nj as usize, nk as usize);
+                            if self.labels[q] == 0 && self.coarse[q] >= self.opts.threshold {
+                                self.labels[q] = next;
+                                self.stack.push(q as u32);
+                            }
+                        }
+                    }
+                }
+            }
+            if count < min_voxels {
+                continue;
+            }
+            let c = sum / weight;
+            let center = self
+                .grid
+                .grid_to_world(&self.grid.index_to_local(c.x, c.y, c.z));
+            // World bounds of the voxel box [lo - 0.5, hi + 0.5].
+            let mut min = [f64::INFINITY; 3];
+            let mut max = [f64::NEG_INFINITY; 3];
+            for corner in 0..8 {
+                let pick = |a: usize| {
+                    if corner >> a & 1 == 0 {
+                        lo[a] as f64 - 0.5
+                    } else {
+                        hi[a] as f64 + 0.5
+                    }
+                };
+                let p = self
+                    .grid
+                    .grid_to_world(&self.grid.index_to_local(pick(0), pick(1), pick(2)));
+                for a in 0..3 {
+                    min[a] = min[a].min(p[a]);
+                    max[a] = max[a].max(p[a]);
+                }
+            }
+            let bounds = Aabb { min, max };
+            let height = bounds.size().dot(&self.up.abs());
+            out.push(Subject {
+                center,
+                bounds,
+                height,
+                volume: count as f64 * voxel_volume,
+                voxels: count,
+            });
+        }
+        out.sort_by(|a, b| b.voxels.cmp(&a.voxels));
+        Ok(out.len())
+    }
+
+    /// The box edge configured for subjects.
+    pub fn box_edge(&self) -> f64 {
+        self.opts.box_edge
+    }
+}
