@@ -1,1 +1,77 @@
-fn main() {}
+//! `pvhpose`: the command-line face of the SDK. It parses arguments, calls the SDK and
+//! prints; it holds no logic of its own beyond file handling and pictures.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod calib_cmd;
+mod images;
+mod pvh_cmd;
+mod render;
+
+#[derive(Parser)]
+#[command(name = "pvhpose", version, about = "3D pose and up-scaled body volume from calibrated cameras")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Calibration files: check what a rig looks like.
+    Calib {
+        #[command(subcommand)]
+        command: calib_cmd::CalibCommand,
+    },
+    /// Build a probabilistic visual hull from mattes, or from images and clean plates.
+    Pvh(pvh_cmd::PvhArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Calib { command } => calib_cmd::run(command),
+        Command::Pvh(args) => pvh_cmd::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Errors of the tool: the SDK's, or a message of the tool's own.
+#[derive(Debug)]
+pub enum CliError {
+    /// From the SDK.
+    Sdk(pvhpose::Error),
+    /// Anything else, already worded for the user.
+    Msg(String),
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CliError::Sdk(e) => write!(f, "{e}"),
+            CliError::Msg(m) => f.write_str(m),
+        }
+    }
+}
+
+impl From<pvhpose::Error> for CliError {
+    fn from(e: pvhpose::Error) -> Self {
+        CliError::Sdk(e)
+    }
+}
+
+impl From<String> for CliError {
+    fn from(e: String) -> Self {
+        CliError::Msg(e)
+    }
+}
+
+/// Result of a command.
+pub type CliResult<T = ()> = Result<T, CliError>;

@@ -265,8 +265,8 @@ impl Rig {
 
     /// The region where subjects are searched for: the declared capture volume, or a box
     /// around [`Rig::look_at_point`] reaching 60 % of the way to the nearest camera
-    /// horizontally, and from the floor (taken 1 m below the look-at point, which a ring
-    /// of cameras aims at roughly waist height) to 2.5 m above it.
+    /// horizontally, and 1.5 m below to 1.5 m above it along up (rings of cameras aim at
+    /// about waist or chest height, so this spans floor to above a raised hand).
     pub fn capture_volume(&self) -> Aabb {
         if let Some(v) = self.capture_volume {
             return v;
@@ -284,7 +284,7 @@ impl Rig {
         let mut max = [0.0; 3];
         for i in 0..3 {
             if up[i].abs() > 0.5 {
-                let lo = c[i] - up[i] * 1.0;
+                let lo = c[i] - up[i] * 1.5;
                 let hi = c[i] + up[i] * 1.5;
                 min[i] = lo.min(hi);
                 max[i] = lo.max(hi);
