@@ -1,5 +1,232 @@
-//! (in progress)
+//! `pvhpose pvh`: build a PVH from files and write it as `.npy`, with a JSON file that
+//! places it in the world and a PNG picture of it.
+
+use std::path::{Path, PathBuf};
+
 use clap::Args;
+use nalgebra::Point3;
+use pvhpose::background::{BackgroundOptions, BackgroundSubtractor, CleanPlate, RgbImage};
+use pvhpose::locate::{LocateOptions, Locator};
+use pvhpose::pvh::{Combine, PvhBuilder, PvhOptions};
+use pvhpose::{Camera, Grid, Matte, MatteView, Rig, UpAxis, Volume};
+
+use crate::calib_cmd::LoadArgs;
+use crate::{images, render, CliResult};
+
 #[derive(Args)]
-pub struct PvhArgs {}
-pub fn run(_a: PvhArgs) -> crate::CliResult { Ok(()) }
+pub struct PvhArgs {
+    /// Calibration file (any format `pvhpose calib check` reads).
+    #[arg(long)]
+    calib: PathBuf,
+    /// The world's up axis, if the calibration does not fix it.
+    #[arg(long)]
+    up: Option<pvhpose::Axis>,
+    /// Length unit of a calibration that does not say (m, cm, mm).
+    #[arg(long)]
+    unit: Option<pvhpose::calib::Unit>,
+    /// Folder of mattes (grey images, white = foreground), one per camera.
+    #[arg(long, conflicts_with_all = ["images", "background"])]
+    mattes: Option<PathBuf>,
+    /// Folder of camera images, one per camera (needs --background).
+    #[arg(long, requires = "background")]
+    images: Option<PathBuf>,
+    /// Folder of clean plates (the empty scene), one per camera.
+    #[arg(long, requires = "images")]
+    background: Option<PathBuf>,
+    /// File name (without extension) of a camera's matte or image; `{camera}` is the
+    /// camera's name.
+    #[arg(long, default_value = "{camera}")]
+    pattern: String,
+    /// File name pattern of the clean plates.
+    #[arg(long, default_value = "{camera}")]
+    background_pattern: String,
+    /// Grid centre in world metres, `X,Y,Z`; found from the mattes if omitted.
+    #[arg(long, value_parser = parse_point)]
+    center: Option<Point3<f64>>,
+    /// Grid edge, metres.
+    #[arg(long, default_value_t = 2.2)]
+    edge: f64,
+    /// Voxels a side.
+    #[arg(long, default_value_t = 32)]
+    res: usize,
+    /// How views combine: `product`, or `robust:K` to tolerate K disagreeing cameras.
+    #[arg(long, default_value = "product", value_parser = parse_combine)]
+    combine: Combine,
+    /// Fewest cameras that must see a voxel.
+    #[arg(long, default_value_t = 2)]
+    min_views: usize,
+    /// Output `.npy`; a `.json` and a `.png` are written beside it.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+fn parse_point(s: &str) -> Result<Point3<f64>, String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("`{s}`: {e}; expected X,Y,Z in metres"))?;
+    match v[..] {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Point3::new(x, y, z)),
+        _ => Err(format!("`{s}`; expected three finite numbers X,Y,Z in metres")),
+    }
+}
+
+fn parse_combine(s: &str) -> Result<Combine, String> {
+    if s == "product" {
+        return Ok(Combine::Product);
+    }
+    match s.strip_prefix("robust:").map(str::parse::<usize>) {
+        Some(Ok(tolerate)) => Ok(Combine::Robust { tolerate }),
+        _ => Err(format!("`{s}`; expected `product` or `robust:K` (K a whole number)")),
+    }
+}
+
+/// Mattes for the cameras that have files, and the rig of those cameras (each camera
+/// resized to its file's size when the files are scaled copies).
+pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Matte>)> {
+    let mut cams: Vec<Camera> = Vec::new();
+    let mut mattes = Vec::new();
+    if let Some(dir) = &args.mattes {
+        for cam in rig.cameras() {
+            let Some(path) = images::find(dir, &args.pattern, cam.name())? else { continue };
+            let g = images::grey(&path)?;
+            let cam = fit_camera(cam, g.width(), g.height(), &path)?;
+            mattes.push(Matte {
+                width: g.width(),
+                height: g.height(),
+                data: g.as_raw().iter().map(|&v| v as f32 / 255.0).collect(),
+            });
+            cams.push(cam);
+        }
+    } else if let (Some(idir), Some(bdir)) = (&args.images, &args.background) {
+        let mut sub = BackgroundSubtractor::new(BackgroundOptions::default())?;
+        for cam in rig.cameras() {
+            let Some(ipath) = images::find(idir, &args.pattern, cam.name())? else { continue };
+            let Some(bpath) = images::find(bdir, &args.background_pattern, cam.name())? else {
+                eprintln!("note: {} has an image but no clean plate; left out", cam.name());
+                continue;
+            };
+            let img = images::rgb(&ipath)?;
+            let bg = images::rgb(&bpath)?;
+            let plate = CleanPlate::new(cam.name(), RgbImage::packed(bg.as_raw(), bg.width(), bg.height()))?;
+            let (m, _) = sub.subtract_matte(&plate, RgbImage::packed(img.as_raw(), img.width(), img.height()))?;
+            cams.push(fit_camera(cam, img.width(), img.height(), &ipath)?);
+            mattes.push(m);
+        }
+    } else {
+        return Err("give --mattes DIR, or --images DIR with --background DIR".to_string().into());
+    }
+    if cams.is_empty() {
+        return Err(format!(
+            "no camera of the rig ({}) has a file named `{}` with an image extension",
+            rig.names().join(", "),
+            args.pattern
+        )
+        .into());
+    }
+    Ok((Rig::new(cams, UpAxis::Declared(rig.up()))?, mattes))
+}
+
+/// The camera for an image of `w x h`: itself, or resized if the image is a scaled copy.
+fn fit_camera(cam: &Camera, w: u32, h: u32, path: &Path) -> CliResult<Camera> {
+    if (w, h) == (cam.width(), cam.height()) {
+        return Ok(cam.clone());
+    }
+    let sx = w as f64 / cam.width() as f64;
+    let sy = h as f64 / cam.height() as f64;
+    if (sx - sy).abs() > 0.01 * sx.max(sy) {
+        return Err(format!(
+            "{} is {w}x{h} but camera `{}` is {}x{}: not a scaled copy (aspect differs)",
+            path.display(),
+            cam.name(),
+            cam.width(),
+            cam.height()
+        )
+        .into());
+    }
+    Ok(cam.resized_to(w, h)?)
+}
+
+pub fn run(args: PvhArgs) -> CliResult {
+    let load = LoadArgs {
+        file: args.calib.clone(),
+        up: args.up,
+        unit: args.unit,
+        panoptic_type: None,
+    };
+    let full = load.load()?;
+    let (rig, mattes) = load_mattes(&full, &args)?;
+    let views: Vec<MatteView> = mattes.iter().map(|m| m.view()).collect();
+    let opts = PvhOptions {
+        combine: args.combine,
+        min_views: args.min_views.min(rig.len()),
+        threads: 2,
+    };
+    let builder = PvhBuilder::new(&rig, opts)?;
+    let center = match args.center {
+        Some(c) => c,
+        None => {
+            let mut loc = Locator::new(&rig, builder.clone(), LocateOptions { box_edge: args.edge, ..Default::default() })?;
+            let mut found = Vec::new();
+            loc.find(&views, &mut found)?;
+            let Some(s) = found.first() else {
+                return Err("no person found in the capture volume; give --center X,Y,Z".to_string().into());
+            };
+            eprintln!(
+                "found {} person(s); using the largest at ({:.3}, {:.3}, {:.3}), {:.2} m tall",
+                found.len(),
+                s.center.x,
+                s.center.y,
+                s.center.z,
+                s.height
+            );
+            s.center
+        }
+    };
+    let grid = Grid::for_rig(&rig, center, args.edge, args.res)?;
+    let t0 = std::time::Instant::now();
+    let vol = builder.build(&grid, &views)?;
+    let ms = t0.elapsed().as_secs_f64() * 1e3;
+    write_outputs(&args.out, &vol, &rig)?;
+    let occupied = vol.data.iter().filter(|v| **v >= 0.5).count();
+    println!(
+        "{}^3 PVH from {} cameras in {ms:.1} ms: {occupied} voxels >= 0.5 ({:.3} m^3); wrote {}",
+        args.res,
+        rig.len(),
+        occupied as f64 * grid.voxel_size().powi(3),
+        args.out.display()
+    );
+    Ok(())
+}
+
+/// Write `out` (.npy), its .json and .png siblings.
+pub fn write_outputs(out: &Path, vol: &Volume, rig: &Rig) -> CliResult {
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    ndarray_npy::write_npy(out, &vol.data).map_err(|e| format!("{}: {e}", out.display()))?;
+    let g = vol.grid;
+    let m = g.index_to_world_matrix();
+    let r = g.rotation().matrix();
+    let meta = serde_json::json!({
+        "file": out.file_name().map(|f| f.to_string_lossy().to_string()),
+        "layout": "[z][y][x] float32, occupancy in [0, 1]; grid z is the world's up",
+        "res": g.res(),
+        "edge_m": g.edge(),
+        "voxel_m": g.voxel_size(),
+        "center_m": [g.center().x, g.center().y, g.center().z],
+        "up": rig.up().as_str(),
+        "grid_to_world_rotation": (0..3).map(|i| (0..3).map(|j| r[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+        "index_to_world": (0..4).map(|i| (0..4).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+        "cameras": rig.names(),
+    });
+    let json = out.with_extension("json");
+    std::fs::write(&json, serde_json::to_string_pretty(&meta).unwrap_or_default() + "\n")
+        .map_err(|e| format!("{}: {e}", json.display()))?;
+    let png = out.with_extension("png");
+    render::overview(&vol.data.view(), 256)
+        .save(&png)
+        .map_err(|e| format!("{}: {e}", png.display()))?;
+    Ok(())
+}

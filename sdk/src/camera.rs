@@ -576,7 +576,7 @@ impl Camera {
     ) -> Result<Camera> {
         let name = name.into();
         let fwd = target - eye;
-        if !(fwd.norm() > 0.0) || !fwd.iter().all(|v| v.is_finite()) {
+        if !fwd.iter().all(|v| v.is_finite()) || fwd.norm() == 0.0 {
             return Err(Error::camera(
                 &name,
                 "eye",
@@ -585,7 +585,7 @@ impl Camera {
         }
         let z = fwd.normalize();
         let x = z.cross(&up);
-        if !(x.norm() > 1e-9) {
+        if x.norm().is_nan() || x.norm() <= 1e-9 {
             return Err(Error::camera(
                 &name,
                 "up",

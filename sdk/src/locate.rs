@@ -32,7 +32,7 @@ pub struct LocateOptions {
 impl Default for LocateOptions {
     fn default() -> Self {
         LocateOptions {
-            voxel: 0.05,
+            voxel: 0.08,
             max_res: 128,
             threshold: 0.5,
             min_volume: 0.03,
@@ -233,7 +233,7 @@ impl Locator {
                 voxels: count,
             });
         }
-        out.sort_by(|a, b| b.voxels.cmp(&a.voxels));
+        out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
         Ok(out.len())
     }
 

@@ -225,17 +225,24 @@ impl PvhBuilder {
         }
         // First camera (index + 1) whose f32 matte gave a value outside [0, 1].
         let bad = AtomicUsize::new(0);
-        let row = |(row_index, chunk): (usize, &mut [f32])| {
+        let row = |scratch: &mut RowScratch, (row_index, chunk): (usize, &mut [f32])| {
             let j = row_index % n;
             let k = row_index / n;
-            if let Some(cam) = self.process_row(grid, mattes, j, k, chunk) {
+            if let Some(cam) = self.process_row(grid, mattes, j, k, chunk, scratch) {
                 let _ = bad.compare_exchange(0, cam + 1, Ordering::Relaxed, Ordering::Relaxed);
             }
         };
         if self.opts.threads <= 1 || n < 4 {
-            out.chunks_mut(n).enumerate().for_each(row);
+            let mut scratch = RowScratch::new();
+            out.chunks_mut(n)
+                .enumerate()
+                .for_each(|item| row(&mut scratch, item));
         } else {
-            out.par_chunks_mut(n).enumerate().for_each(row);
+            // One scratch per rayon job (not per row): it lives on the worker's stack.
+            out.par_chunks_mut(n)
+                .enumerate()
+                .with_min_len(n.max(8))
+                .for_each_init(RowScratch::new, row);
         }
         match bad.load(Ordering::Relaxed) {
             0 => Ok(()),
@@ -256,14 +263,15 @@ impl PvhBuilder {
         j: usize,
         k: usize,
         out: &mut [f32],
+        scratch: &mut RowScratch,
     ) -> Option<usize> {
         let n = out.len();
         debug_assert!(n <= MAX_RES);
         let start = grid.voxel_center(0, j, k);
         let ax = grid.rotation() * nalgebra::Vector3::x() * grid.voxel_size();
         let mut bad = None;
-        let mut views = [0u16; MAX_RES];
-        let views = &mut views[..n];
+        let views = &mut scratch.views[..n];
+        views.fill(0);
         out.fill(1.0);
         match self.opts.combine {
             Combine::Product => {
@@ -301,10 +309,10 @@ impl PvhBuilder {
             }
             Combine::Robust { tolerate } => {
                 // Per voxel: the `tolerate` lowest values, ascending, kept out of the product.
-                let mut lows = [[0f32; MAX_TOLERATE]; MAX_RES];
-                let lows = &mut lows[..n];
-                let mut nlow = [0u8; MAX_RES];
-                let nlow = &mut nlow[..n];
+                // Only the first nlow[i] entries of lows[i] are ever read.
+                let lows = &mut scratch.lows[..n];
+                let nlow = &mut scratch.nlow[..n];
+                nlow.fill(0);
                 for (ci, (cam, matte)) in self.cameras.iter().zip(mattes).enumerate() {
                     let rc = row_cam(cam, &start, &ax);
                     let pr = &self.proj[ci];
@@ -356,6 +364,23 @@ impl PvhBuilder {
             }
         }
         bad
+    }
+}
+
+/// Per-row working memory, reused across the rows one worker processes.
+struct RowScratch {
+    views: [u16; MAX_RES],
+    lows: [[f32; MAX_TOLERATE]; MAX_RES],
+    nlow: [u8; MAX_RES],
+}
+
+impl RowScratch {
+    fn new() -> RowScratch {
+        RowScratch {
+            views: [0; MAX_RES],
+            lows: [[0.0; MAX_TOLERATE]; MAX_RES],
+            nlow: [0; MAX_RES],
+        }
     }
 }
 

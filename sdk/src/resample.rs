@@ -207,7 +207,13 @@ fn output_dim(dim: (usize, usize, usize), factor: usize) -> Result<(usize, usize
 pub fn upsample(input: &ArrayView3<f32>, factor: usize, range: OutputRange) -> Result<Array3<f32>> {
     let dim = output_dim(input.dim(), factor)?;
     let mut out = Array3::zeros(dim);
-    upsample_into(input, factor, range, &mut out.view_mut(), &mut Scratch::new())?;
+    upsample_into(
+        input,
+        factor,
+        range,
+        &mut out.view_mut(),
+        &mut Scratch::new(),
+    )?;
     Ok(out)
 }
 
@@ -281,7 +287,7 @@ pub fn upsample_into(
             None => {
                 row.clear();
                 row.extend(lane.iter().copied());
-                row
+                &row[..]
             }
         };
         for ((o, idx), wt) in dst.iter_mut().zip(&tx.idx).zip(&tx.w) {
@@ -297,7 +303,7 @@ pub fn upsample_into(
     for (k, dst_plane) in after_xy.chunks_exact_mut(hh * ww).enumerate() {
         let plane = &after_x[k * h * ww..][..h * ww];
         for ((dst, idx), wt) in dst_plane.chunks_exact_mut(ww).zip(&ty.idx).zip(&ty.w) {
-            combine(dst, idx.map(|j| &plane[j * ww..][..ww]), wt, false);
+            combine(dst, idx.map(|j| &plane[j * ww..][..ww]), *wt, false);
         }
     }
 
@@ -455,8 +461,9 @@ mod tests {
         for s in [2, 4] {
             let out = upsample(&input.view(), s, OutputRange::Unclamped).unwrap();
             let inside = |o: usize| {
+                // Taps f-1 ..= f+2 all within 0 ..= n-1.
                 let f = pos(o, s).floor() as i64;
-                f >= 1 && f + 2 <= n as i64 - 1
+                f >= 1 && f + 2 < n as i64
             };
             let mut checked = 0;
             for ((ko, jo, io), &v) in out.indexed_iter() {
@@ -515,15 +522,35 @@ mod tests {
         let input = random((8, 8, 8), 9);
         let mut out = Array3::zeros((32, 32, 32));
         let mut scratch = Scratch::new();
-        upsample_into(&input.view(), 4, OutputRange::Unclamped, &mut out.view_mut(), &mut scratch)
-            .unwrap();
-        let ptrs = (scratch.after_x.as_ptr(), scratch.after_xy.as_ptr(), scratch.tables[0].idx.as_ptr());
+        upsample_into(
+            &input.view(),
+            4,
+            OutputRange::Unclamped,
+            &mut out.view_mut(),
+            &mut scratch,
+        )
+        .unwrap();
+        let ptrs = (
+            scratch.after_x.as_ptr(),
+            scratch.after_xy.as_ptr(),
+            scratch.tables[0].idx.as_ptr(),
+        );
         let first = out.clone();
-        upsample_into(&input.view(), 4, OutputRange::Unclamped, &mut out.view_mut(), &mut scratch)
-            .unwrap();
+        upsample_into(
+            &input.view(),
+            4,
+            OutputRange::Unclamped,
+            &mut out.view_mut(),
+            &mut scratch,
+        )
+        .unwrap();
         assert_eq!(
             ptrs,
-            (scratch.after_x.as_ptr(), scratch.after_xy.as_ptr(), scratch.tables[0].idx.as_ptr())
+            (
+                scratch.after_x.as_ptr(),
+                scratch.after_xy.as_ptr(),
+                scratch.tables[0].idx.as_ptr()
+            )
         );
         assert_eq!(first, out);
         // A cubic input uses a single tap table for all three axes.
@@ -568,7 +595,10 @@ mod tests {
         let (lo, hi) = plain
             .iter()
             .fold((f32::MAX, f32::MIN), |(lo, hi), &v| (lo.min(v), hi.max(v)));
-        assert!(lo < -0.01 && hi > 1.01, "expected overshoot, got [{lo}, {hi}]");
+        assert!(
+            lo < -0.01 && hi > 1.01,
+            "expected overshoot, got [{lo}, {hi}]"
+        );
         let clamped = upsample(&input.view(), 4, OutputRange::Clamp01).unwrap();
         assert_eq!(clamped, plain.mapv(|v| v.clamp(0.0, 1.0)));
         assert_eq!(OutputRange::default(), OutputRange::Unclamped);
@@ -579,7 +609,10 @@ mod tests {
         for i in 0..=1000 {
             let u = i as f64 / 1000.0;
             let w = weights(u);
-            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12, "u = {u}: {w:?}");
+            assert!(
+                (w.iter().sum::<f64>() - 1.0).abs() < 1e-12,
+                "u = {u}: {w:?}"
+            );
             for (t, wt) in [u + 1.0, u, 1.0 - u, 2.0 - u].iter().zip(w) {
                 assert!((wt - keys_reference(*t, -0.5)).abs() < 1e-12);
             }
@@ -608,7 +641,10 @@ mod tests {
         assert_eq!(up.grid.res(), 16);
         assert_eq!(up.grid.edge(), g.edge());
         assert_eq!(up.grid.center(), g.center());
-        assert_eq!(up.data, upsample(&v.data.view(), 2, OutputRange::Unclamped).unwrap());
+        assert_eq!(
+            up.data,
+            upsample(&v.data.view(), 2, OutputRange::Unclamped).unwrap()
+        );
         // Output voxel centres sit where the half-voxel convention samples the input.
         for o in [0usize, 5, 15] {
             let fine = up.grid.voxel_center(o, 3, 15 - o);
