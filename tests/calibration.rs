@@ -47,7 +47,10 @@ fn panoptic_real_file_loads_in_metres() {
             .collect();
         let got = cam.center();
         for j in 0..3 {
-            assert!((got[j] - centre[j]).abs() < 1e-4, "{name} centre {got} vs {centre:?}");
+            assert!(
+                (got[j] - centre[j]).abs() < 1e-4,
+                "{name} centre {got} vs {centre:?}"
+            );
         }
         assert_eq!(cam.intrinsics().fx, c["K"][0][0].as_f64().unwrap());
         assert_eq!(cam.intrinsics().skew, c["K"][0][1].as_f64().unwrap());
@@ -61,7 +64,11 @@ fn panoptic_real_file_loads_in_metres() {
         // images of it are published for this sequence); every dome camera sees it.
         assert_eq!(cam.sees(&look), name != "hd_00_31", "{name}");
         // Round trip through a real, distorted lens.
-        for px in [Point2::new(10.0, 20.0), Point2::new(1900.0, 1070.0), Point2::new(960.0, 540.0)] {
+        for px in [
+            Point2::new(10.0, 20.0),
+            Point2::new(1900.0, 1070.0),
+            Point2::new(960.0, 540.0),
+        ] {
             let back = cam.project(&cam.pixel_to_ray(px).unwrap().at(3.0)).unwrap();
             assert!((back - px).norm() < 1e-6, "{name}: {px} -> {back}");
         }
@@ -75,7 +82,11 @@ fn panoptic_real_file_loads_in_metres() {
         },
     )
     .unwrap_err();
-    assert!(vga.to_string().contains("no cameras of type `vga`; the file has types [hd]"), "{vga}");
+    assert!(
+        vga.to_string()
+            .contains("no cameras of type `vga`; the file has types [hd]"),
+        "{vga}"
+    );
 }
 
 #[test]
@@ -93,11 +104,24 @@ fn totalcapture_file_from_the_spec() {
         assert_eq!((cam.width(), cam.height()), (1920, 1080));
         let c: Vec<f64> = (0..3).map(|i| e["center"][i].as_f64().unwrap()).collect();
         assert!((cam.center() - Point3::new(c[0], c[1], c[2])).norm() < 1e-9);
-        for (p, px) in e["points"].as_array().unwrap().iter().zip(e["pixels"].as_array().unwrap()) {
-            let p = Point3::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap(), p[2].as_f64().unwrap());
+        for (p, px) in e["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(e["pixels"].as_array().unwrap())
+        {
+            let p = Point3::new(
+                p[0].as_f64().unwrap(),
+                p[1].as_f64().unwrap(),
+                p[2].as_f64().unwrap(),
+            );
             let want = Point2::new(px[0].as_f64().unwrap(), px[1].as_f64().unwrap());
             let got = cam.project(&p).unwrap();
-            assert!((got - want).norm() < 1e-6, "{}: {got} vs {want}", cam.name());
+            assert!(
+                (got - want).norm() < 1e-6,
+                "{}: {got} vs {want}",
+                cam.name()
+            );
         }
     }
     // The same file declared in millimetres puts the cameras 1000x closer.
@@ -120,19 +144,37 @@ fn totalcapture_malformed() {
     let good = std::fs::read_to_string(data("totalcapture/calibration.cal")).unwrap();
     let lines: Vec<&str> = good.lines().collect();
     let cases: Vec<(String, &str)> = vec![
-        (lines[..16].join("\n"), "ended early: expected cam3 intrinsics"),
-        (good.replacen("1500.0 1498.5", "1500.0 x", 1), "line 3: `1500.0 x 959.5 539.5`"),
-        (good.replacen("8 1", "8 7", 1), "distortion order 7; expected 0, 1, 2 or 3"),
-        (good.replacen("0 1079 0 1919", "0 1079 0", 1), "line 2: 3 numbers; expected cam1 image bounds"),
+        (
+            lines[..16].join("\n"),
+            "ended early: expected cam3 intrinsics",
+        ),
+        (
+            good.replacen("1500.0 1498.5", "1500.0 x", 1),
+            "line 3: `1500.0 x 959.5 539.5`",
+        ),
+        (
+            good.replacen("8 1", "8 7", 1),
+            "distortion order 7; expected 0, 1, 2 or 3",
+        ),
+        (
+            good.replacen("0 1079 0 1919", "0 1079 0", 1),
+            "line 2: 3 numbers; expected cam1 image bounds",
+        ),
         (format!("{good}1 2 3\n"), "after the last of 8 cameras"),
     ];
     for (text, want) in cases {
         let e = parse_str(&text).unwrap_err();
         assert!(matches!(e, Error::Calibration { .. }), "{e}");
-        assert!(e.to_string().contains(want), "`{e}` should contain `{want}`");
+        assert!(
+            e.to_string().contains(want),
+            "`{e}` should contain `{want}`"
+        );
     }
     let e = parse_str(&good.replacen("1500.0 1498.5", "-1500.0 1498.5", 1)).unwrap_err();
-    assert!(matches!(e, Error::InvalidCamera { ref camera, field: "fx", .. } if camera == "cam1"), "{e}");
+    assert!(
+        matches!(e, Error::InvalidCamera { ref camera, field: "fx", .. } if camera == "cam1"),
+        "{e}"
+    );
     let e = parse_str(&good.replacen("0 1079 0 1919", "0 -1 0 1919", 1)).unwrap_err();
     assert!(e.to_string().contains("cam1 image bounds"), "{e}");
 }
@@ -145,7 +187,10 @@ fn rig_json_round_trips_exactly() {
     assert_eq!(rig, back);
     assert_eq!(calib::json::to_string(&back), text);
     // With a capture volume, and declared in centimetres.
-    let vol = pvhpose::Aabb { min: [-1.0, -2.5, -1.0], max: [1.0, 0.5, 1.0] };
+    let vol = pvhpose::Aabb {
+        min: [-1.0, -2.5, -1.0],
+        max: [1.0, 0.5, 1.0],
+    };
     let rig = rig.with_capture_volume(vol).unwrap();
     let text = calib::json::to_string(&rig);
     assert_eq!(parse_str(&text).unwrap(), rig);
@@ -154,7 +199,9 @@ fn rig_json_round_trips_exactly() {
     v["cameras"][0]["t"][2] = (rig.cameras()[0].translation().z * 100.0).into();
     let cm = parse_str(&v.to_string()).unwrap();
     assert!((cm.cameras()[0].translation().z - rig.cameras()[0].translation().z).abs() < 1e-12);
-    assert!((cm.cameras()[1].translation().z - rig.cameras()[1].translation().z / 100.0).abs() < 1e-12);
+    assert!(
+        (cm.cameras()[1].translation().z - rig.cameras()[1].translation().z / 100.0).abs() < 1e-12
+    );
 }
 
 /// Edit the first HD camera of the Panoptic fixture and expect an error.
@@ -174,13 +221,18 @@ fn panoptic_with(edit: impl FnOnce(&mut Value)) -> Error {
 fn validation_names_camera_and_field() {
     let check = |e: Error, field: &str, text: &str| {
         match &e {
-            Error::InvalidCamera { camera, field: f, .. } => {
+            Error::InvalidCamera {
+                camera, field: f, ..
+            } => {
                 assert_eq!(camera, "hd_00_03");
                 assert_eq!(*f, field);
             }
             other => panic!("expected InvalidCamera, got {other:?}"),
         }
-        assert!(e.to_string().contains(text), "`{e}` should contain `{text}`");
+        assert!(
+            e.to_string().contains(text),
+            "`{e}` should contain `{text}`"
+        );
     };
     check(
         panoptic_with(|c| c["R"][0][0] = 2.0.into()),
@@ -221,8 +273,14 @@ fn validation_names_camera_and_field() {
     assert!(e.to_string().contains("line "), "{e}");
     let good = std::fs::read_to_string(data("totalcapture/calibration.cal")).unwrap();
     let e = parse_str(&good.replacen("959.5 539.5", "NaN 539.5", 1)).unwrap_err();
-    assert!(matches!(e, Error::InvalidCamera { ref camera, field: "cx", .. } if camera == "cam1"), "{e}");
-    assert!(e.to_string().contains("NaN; expected a finite number"), "{e}");
+    assert!(
+        matches!(e, Error::InvalidCamera { ref camera, field: "cx", .. } if camera == "cam1"),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("NaN; expected a finite number"),
+        "{e}"
+    );
     let e = parse_str(&good.replacen("-0.12", "inf", 1)).unwrap_err();
     assert!(matches!(e, Error::InvalidCamera { field: "k1", .. }), "{e}");
 }
@@ -234,23 +292,37 @@ fn duplicate_names_and_unknown_formats() {
     v["cameras"][1]["name"] = v["cameras"][0]["name"].clone();
     let e = parse_str(&v.to_string()).unwrap_err();
     assert!(matches!(e, Error::InvalidRig(_)), "{e}");
-    assert!(e.to_string().contains("duplicate camera name `hd_00_00`"), "{e}");
+    assert!(
+        e.to_string().contains("duplicate camera name `hd_00_00`"),
+        "{e}"
+    );
 
     let e = parse_str("{\"hello\": 1}").unwrap_err();
-    assert!(e.to_string().contains("not a calibration format pvhpose knows"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("not a calibration format pvhpose knows"),
+        "{e}"
+    );
     let e = parse_str("{\"format\": \"pvhpose-rig\", \"version\": 2}").unwrap_err();
     assert!(e.to_string().contains("missing field"), "{e}");
     let mut v: Value = serde_json::from_str(&calib::json::to_string(&rig)).unwrap();
     v["version"] = 2.into();
     let e = parse_str(&v.to_string()).unwrap_err();
-    assert!(e.to_string().contains("version 2; this build reads version 1"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("version 2; this build reads version 1"),
+        "{e}"
+    );
     v["version"] = 1.into();
     v["up"] = "sideways".into();
     let e = parse_str(&v.to_string()).unwrap_err();
     assert!(e.to_string().contains("unknown variant `sideways`"), "{e}");
     let e = calib::load("/nonexistent/calib.json", &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, Error::Io { .. }), "{e}");
-    assert!(e.to_string().starts_with("/nonexistent/calib.json: "), "{e}");
+    assert!(
+        e.to_string().starts_with("/nonexistent/calib.json: "),
+        "{e}"
+    );
 }
 
 #[test]
@@ -266,5 +338,8 @@ fn resized_rig_projects_consistently() {
         assert!(((pa.y + 0.5) * 0.25 - 0.5 - pb.y).abs() < 1e-9);
     }
     let e = rig.resized(0.0).unwrap_err();
-    assert!(e.to_string().contains("expected a finite factor > 0"), "{e}");
+    assert!(
+        e.to_string().contains("expected a finite factor > 0"),
+        "{e}"
+    );
 }

@@ -7,13 +7,22 @@ use pvhpose::{Camera, Distortion, Intrinsics, Matte, Rig, UpAxis};
 
 /// `tests/data/<rel>`.
 pub fn data(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("data")
+        .join(rel)
 }
 
 /// `n` cameras on a ring of `radius` metres at `height` metres, looking at
 /// (0, 0, 1), z up, HD-like intrinsics scaled to `width x height_px`, with mild
 /// distortion when `distorted`.
-pub fn ring(n: usize, radius: f64, height: f64, width: u32, height_px: u32, distorted: bool) -> Rig {
+pub fn ring(
+    n: usize,
+    radius: f64,
+    height: f64,
+    width: u32,
+    height_px: u32,
+    distorted: bool,
+) -> Rig {
     let f = 0.75 * width as f64;
     let cams = (0..n)
         .map(|i| {
@@ -28,7 +37,12 @@ pub fn ring(n: usize, radius: f64, height: f64, width: u32, height_px: u32, dist
                 format!("cam{i}"),
                 width,
                 height_px,
-                Intrinsics::new(f, f * 1.001, width as f64 * 0.5 - 3.2, height_px as f64 * 0.5 + 2.1),
+                Intrinsics::new(
+                    f,
+                    f * 1.001,
+                    width as f64 * 0.5 - 3.2,
+                    height_px as f64 * 0.5 + 2.1,
+                ),
                 d,
                 eye,
                 Point3::new(0.0, 0.0, 1.0),

@@ -40,11 +40,16 @@ fn scene() -> &'static Scene {
             }
             let img = image::open(img).unwrap().to_rgb8();
             let bg = image::open(bg).unwrap().to_rgb8();
-            let plate =
-                CleanPlate::new(cam.name(), RgbImage::packed(bg.as_raw(), bg.width(), bg.height()))
-                    .unwrap();
+            let plate = CleanPlate::new(
+                cam.name(),
+                RgbImage::packed(bg.as_raw(), bg.width(), bg.height()),
+            )
+            .unwrap();
             let (m, _) = sub
-                .subtract_matte(&plate, RgbImage::packed(img.as_raw(), img.width(), img.height()))
+                .subtract_matte(
+                    &plate,
+                    RgbImage::packed(img.as_raw(), img.width(), img.height()),
+                )
                 .unwrap();
             cams.push(cam.resized_to(img.width(), img.height()).unwrap());
             mattes.push(m);
@@ -53,7 +58,8 @@ fn scene() -> &'static Scene {
         if let Some(dir) = std::env::var_os("PVHPOSE_DUMP") {
             for (c, m) in cams.iter().zip(&mattes) {
                 let img = image::GrayImage::from_raw(m.width, m.height, m.to_u8()).unwrap();
-                img.save(std::path::Path::new(&dir).join(format!("{}.png", c.name()))).unwrap();
+                img.save(std::path::Path::new(&dir).join(format!("{}.png", c.name())))
+                    .unwrap();
             }
         }
         Scene {
@@ -68,7 +74,15 @@ fn views(s: &Scene) -> Vec<MatteView<'_>> {
 }
 
 fn builder(rig: &Rig, combine: Combine) -> PvhBuilder {
-    PvhBuilder::new(rig, PvhOptions { combine, min_views: 2, threads: 2 }).unwrap()
+    PvhBuilder::new(
+        rig,
+        PvhOptions {
+            combine,
+            min_views: 2,
+            threads: 2,
+        },
+    )
+    .unwrap()
 }
 
 fn find(s: &Scene, combine: Combine) -> Vec<Subject> {
@@ -135,8 +149,16 @@ fn robust_hull_finds_exactly_one_lunging_dancer() {
     let found = find(s, Combine::Robust { tolerate: 3 });
     assert_eq!(found.len(), 1, "{found:#?}");
     let p = found[0];
-    assert!((1.2..=2.0).contains(&p.height), "hull is {} m tall", p.height);
-    assert!((0.04..0.4).contains(&p.volume), "hull volume {} m^3", p.volume);
+    assert!(
+        (1.2..=2.0).contains(&p.height),
+        "hull is {} m tall",
+        p.height
+    );
+    assert!(
+        (0.04..0.4).contains(&p.volume),
+        "hull volume {} m^3",
+        p.volume
+    );
 }
 
 #[test]
@@ -158,7 +180,9 @@ fn robust_hull_reprojects_inside_the_good_silhouettes() {
     let robust = builder(&s.rig, Combine::Robust { tolerate: 3 })
         .build(&grid, &views(s))
         .unwrap();
-    let plain = builder(&s.rig, Combine::Product).build(&grid, &views(s)).unwrap();
+    let plain = builder(&s.rig, Combine::Product)
+        .build(&grid, &views(s))
+        .unwrap();
     let (mut worst_inside, mut mean_inside): (f64, f64) = (1.0, 0.0);
     let (mut cov_robust, mut cov_plain, mut good) = (0.0, 0.0, 0);
     for (ci, cam) in s.rig.cameras().iter().enumerate() {
@@ -167,7 +191,13 @@ fn robust_hull_reprojects_inside_the_good_silhouettes() {
         }
         let (inside, cov) = reprojection(s, &robust, ci);
         let (_, cov_p) = reprojection(s, &plain, ci);
-        eprintln!("{}: {:.3} of hull voxels inside, robust covers {:.3} of the silhouette, plain {:.3}", cam.name(), inside, cov, cov_p);
+        eprintln!(
+            "{}: {:.3} of hull voxels inside, robust covers {:.3} of the silhouette, plain {:.3}",
+            cam.name(),
+            inside,
+            cov,
+            cov_p
+        );
         worst_inside = worst_inside.min(inside);
         mean_inside += inside;
         cov_robust += cov;
@@ -183,9 +213,21 @@ fn robust_hull_reprojects_inside_the_good_silhouettes() {
     );
     // Measured: mean 0.985; the worst are hd_00_14 and hd_00_26 (0.83-0.84), whose
     // images cut the dancer's legs off at the bottom edge.
-    assert!(mean_inside > 0.97, "mean share of the hull inside the good silhouettes {mean_inside}");
-    assert!(worst_inside > 0.8, "worst good view has {worst_inside} of the hull inside");
+    assert!(
+        mean_inside > 0.97,
+        "mean share of the hull inside the good silhouettes {mean_inside}"
+    );
+    assert!(
+        worst_inside > 0.8,
+        "worst good view has {worst_inside} of the hull inside"
+    );
     // Measured: robust 0.85, plain 0.03 (the bad views carve the body away).
-    assert!(cov_robust > 0.8, "robust hull covers {cov_robust} of the good silhouettes");
-    assert!(cov_plain < 0.1, "plain product covers {cov_plain} of the good silhouettes");
+    assert!(
+        cov_robust > 0.8,
+        "robust hull covers {cov_robust} of the good silhouettes"
+    );
+    assert!(
+        cov_plain < 0.1,
+        "plain product covers {cov_plain} of the good silhouettes"
+    );
 }

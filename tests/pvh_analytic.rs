@@ -31,7 +31,10 @@ fn build(rig: &Rig, mattes: &[MatteView<'_>], grid: &Grid, combine: Combine) -> 
         combine,
         ..PvhOptions::default()
     };
-    PvhBuilder::new(rig, opts).unwrap().build(grid, mattes).unwrap()
+    PvhBuilder::new(rig, opts)
+        .unwrap()
+        .build(grid, mattes)
+        .unwrap()
 }
 
 /// How many cameras' tangent cones a ball of radius `d` around `p` lies entirely
@@ -77,18 +80,27 @@ fn check_sphere(rig: &Rig, v: &Volume, tolerate: usize) -> (usize, usize) {
                 }
                 if r < R - 2.0 * footprint {
                     inside += 1;
-                    assert!(occ > 0.5, "voxel {i},{j},{k} inside the sphere has occupancy {occ}");
+                    assert!(
+                        occ > 0.5,
+                        "voxel {i},{j},{k} inside the sphere has occupancy {occ}"
+                    );
                 }
                 if cones_excluding_ball(rig, &p, diag) > tolerate {
                     outside += 1;
-                    assert_eq!(occ, 0.0, "voxel {i},{j},{k} is > 1 diagonal outside the hull");
+                    assert_eq!(
+                        occ, 0.0,
+                        "voxel {i},{j},{k} is > 1 diagonal outside the hull"
+                    );
                 }
             }
         }
     }
     // The grey band is a shell two pixel footprints (about 12 mm) thick: its share of
     // the interior is about 3 * 12 / 430 = 8 %.
-    assert!(band * 100 < inside * 12, "{band} voxels in the edge band vs {inside} inside");
+    assert!(
+        band * 100 < inside * 12,
+        "{band} voxels in the edge band vs {inside} inside"
+    );
     (inside, outside)
 }
 
@@ -99,7 +111,10 @@ fn sphere_hull_contains_sphere_and_nothing_far_outside() {
     for res in [32, 48] {
         let v = build(&rig, &views, &grid(&rig, res), Combine::Product);
         let (inside, outside) = check_sphere(&rig, &v, 0);
-        assert!(inside > 1000 && outside > 10_000, "{inside} inside, {outside} outside");
+        assert!(
+            inside > 1000 && outside > 10_000,
+            "{inside} inside, {outside} outside"
+        );
     }
 }
 
@@ -135,7 +150,10 @@ fn robust_combination_survives_a_bad_view_that_product_does_not() {
     let views: Vec<_> = mattes.iter().map(|m| m.view()).collect();
     let g = grid(&rig, 32);
     let plain = build(&rig, &views, &g, Combine::Product);
-    assert!(plain.data.iter().all(|v| *v == 0.0), "product keeps nothing");
+    assert!(
+        plain.data.iter().all(|v| *v == 0.0),
+        "product keeps nothing"
+    );
     let robust = build(&rig, &views, &g, Combine::Robust { tolerate: 1 });
     // The robust hull is the hull of the 7 good views: it still holds the whole sphere,
     // and stays empty wherever the good views exclude it.
@@ -158,7 +176,10 @@ fn robust_with_good_views_is_the_product_of_the_best_views() {
     let r0 = build(&rig, &views, &g, Combine::Robust { tolerate: 0 });
     let r2 = build(&rig, &views, &g, Combine::Robust { tolerate: 2 });
     for ((p, a), b) in plain.data.iter().zip(r0.data.iter()).zip(r2.data.iter()) {
-        assert!((p - a).abs() <= 1e-6 * p.max(1e-30), "tolerate 0 must equal the product");
+        assert!(
+            (p - a).abs() <= 1e-6 * p.max(1e-30),
+            "tolerate 0 must equal the product"
+        );
         assert!(b >= p, "dropping views can only raise occupancy");
     }
     check_sphere(&rig, &r2, 2);
@@ -199,15 +220,31 @@ fn bad_mattes_are_errors() {
     let g = grid(&rig, 16);
     let views: Vec<_> = mattes.iter().take(7).map(|m| m.view()).collect();
     let e = b.build(&g, &views).unwrap_err();
-    assert!(matches!(e, Error::MatteCount { expected: 8, got: 7 }), "{e}");
-    assert_eq!(e.to_string(), "expected 8 mattes (one per rig camera, in rig order), got 7");
+    assert!(
+        matches!(
+            e,
+            Error::MatteCount {
+                expected: 8,
+                got: 7
+            }
+        ),
+        "{e}"
+    );
+    assert_eq!(
+        e.to_string(),
+        "expected 8 mattes (one per rig camera, in rig order), got 7"
+    );
 
     let small = Matte::zeros(480, 270);
     let mut views: Vec<_> = mattes.iter().map(|m| m.view()).collect();
     views[2] = small.view();
     let e = b.build(&g, &views).unwrap_err();
     assert!(matches!(e, Error::InvalidMatte { .. }), "{e}");
-    assert!(e.to_string().contains("camera `cam2`: 480x270 pixels; expected the camera's 960x540"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("camera `cam2`: 480x270 pixels; expected the camera's 960x540"),
+        "{e}"
+    );
 
     // NaN where the sphere projects in camera 5.
     mattes[5].data.iter_mut().for_each(|v| {
@@ -217,11 +254,28 @@ fn bad_mattes_are_errors() {
     });
     let views: Vec<_> = mattes.iter().map(|m| m.view()).collect();
     let e = b.build(&g, &views).unwrap_err();
-    assert!(matches!(e, Error::InvalidMatte { ref camera, .. } if camera == "cam5"), "{e}");
+    assert!(
+        matches!(e, Error::InvalidMatte { ref camera, .. } if camera == "cam5"),
+        "{e}"
+    );
     assert!(e.to_string().contains("outside [0, 1]"), "{e}");
 
-    let e = PvhBuilder::new(&rig, PvhOptions { min_views: 9, ..Default::default() }).unwrap_err();
+    let e = PvhBuilder::new(
+        &rig,
+        PvhOptions {
+            min_views: 9,
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("expected 1..=8"), "{e}");
-    let e = PvhBuilder::new(&rig, PvhOptions { combine: Combine::Robust { tolerate: 99 }, ..Default::default() }).unwrap_err();
+    let e = PvhBuilder::new(
+        &rig,
+        PvhOptions {
+            combine: Combine::Robust { tolerate: 99 },
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("at most 8"), "{e}");
 }

@@ -74,7 +74,12 @@ fn check(load: &LoadArgs) -> CliResult {
     let rig = load.load()?;
     let centre = rig.look_at_point();
     let up = rig.up().vector();
-    println!("{}: {} cameras, up {}", load.file.display(), rig.len(), rig.up());
+    println!(
+        "{}: {} cameras, up {}",
+        load.file.display(),
+        rig.len(),
+        rig.up()
+    );
     println!(
         "rig centre (where the optical axes meet): ({:.3}, {:.3}, {:.3}) m",
         centre.x, centre.y, centre.z
@@ -82,12 +87,28 @@ fn check(load: &LoadArgs) -> CliResult {
     let vol = rig.capture_volume();
     println!(
         "capture volume{}: min ({:.2}, {:.2}, {:.2}) max ({:.2}, {:.2}, {:.2}) m",
-        if rig.declared_capture_volume().is_some() { "" } else { " (estimated)" },
-        vol.min[0], vol.min[1], vol.min[2], vol.max[0], vol.max[1], vol.max[2]
+        if rig.declared_capture_volume().is_some() {
+            ""
+        } else {
+            " (estimated)"
+        },
+        vol.min[0],
+        vol.min[1],
+        vol.min[2],
+        vol.max[0],
+        vol.max[1],
+        vol.max[2]
     );
     println!(
         "{:<12} {:>9} {:>27} {:>24} {:>13} {:>8} {:>7} {:>6}",
-        "camera", "size", "position (m)", "viewing direction", "fov h x v", "dist m", "height", "sees"
+        "camera",
+        "size",
+        "position (m)",
+        "viewing direction",
+        "fov h x v",
+        "dist m",
+        "height",
+        "sees"
     );
     let mut blind = Vec::new();
     for c in rig.cameras() {
@@ -115,7 +136,11 @@ fn check(load: &LoadArgs) -> CliResult {
             if sees { "yes" } else { "NO" }
         );
     }
-    let dists: Vec<f64> = rig.cameras().iter().map(|c| (c.center() - centre).norm()).collect();
+    let dists: Vec<f64> = rig
+        .cameras()
+        .iter()
+        .map(|c| (c.center() - centre).norm())
+        .collect();
     let mean = dists.iter().sum::<f64>() / dists.len() as f64;
     println!("mean distance to the rig centre: {mean:.2} m");
     if !(0.5..50.0).contains(&mean) {

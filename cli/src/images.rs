@@ -23,7 +23,11 @@ pub fn find(dir: &Path, pattern: &str, camera: &str) -> CliResult<Option<PathBuf
         _ => Err(format!(
             "several files for camera `{camera}` in {}: {}",
             dir.display(),
-            found.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+            found
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
         )
         .into()),
     }

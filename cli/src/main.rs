@@ -11,7 +11,11 @@ mod pvh_cmd;
 mod render;
 
 #[derive(Parser)]
-#[command(name = "pvhpose", version, about = "3D pose and up-scaled body volume from calibrated cameras")]
+#[command(
+    name = "pvhpose",
+    version,
+    about = "3D pose and up-scaled body volume from calibrated cameras"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

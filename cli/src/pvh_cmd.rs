@@ -68,7 +68,9 @@ fn parse_point(s: &str) -> Result<Point3<f64>, String> {
         .map_err(|e| format!("`{s}`: {e}; expected X,Y,Z in metres"))?;
     match v[..] {
         [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Point3::new(x, y, z)),
-        _ => Err(format!("`{s}`; expected three finite numbers X,Y,Z in metres")),
+        _ => Err(format!(
+            "`{s}`; expected three finite numbers X,Y,Z in metres"
+        )),
     }
 }
 
@@ -78,7 +80,9 @@ fn parse_combine(s: &str) -> Result<Combine, String> {
     }
     match s.strip_prefix("robust:").map(str::parse::<usize>) {
         Some(Ok(tolerate)) => Ok(Combine::Robust { tolerate }),
-        _ => Err(format!("`{s}`; expected `product` or `robust:K` (K a whole number)")),
+        _ => Err(format!(
+            "`{s}`; expected `product` or `robust:K` (K a whole number)"
+        )),
     }
 }
 
@@ -89,7 +93,9 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Matte>)> {
     let mut mattes = Vec::new();
     if let Some(dir) = &args.mattes {
         for cam in rig.cameras() {
-            let Some(path) = images::find(dir, &args.pattern, cam.name())? else { continue };
+            let Some(path) = images::find(dir, &args.pattern, cam.name())? else {
+                continue;
+            };
             let g = images::grey(&path)?;
             let cam = fit_camera(cam, g.width(), g.height(), &path)?;
             mattes.push(Matte {
@@ -102,20 +108,33 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Matte>)> {
     } else if let (Some(idir), Some(bdir)) = (&args.images, &args.background) {
         let mut sub = BackgroundSubtractor::new(BackgroundOptions::default())?;
         for cam in rig.cameras() {
-            let Some(ipath) = images::find(idir, &args.pattern, cam.name())? else { continue };
+            let Some(ipath) = images::find(idir, &args.pattern, cam.name())? else {
+                continue;
+            };
             let Some(bpath) = images::find(bdir, &args.background_pattern, cam.name())? else {
-                eprintln!("note: {} has an image but no clean plate; left out", cam.name());
+                eprintln!(
+                    "note: {} has an image but no clean plate; left out",
+                    cam.name()
+                );
                 continue;
             };
             let img = images::rgb(&ipath)?;
             let bg = images::rgb(&bpath)?;
-            let plate = CleanPlate::new(cam.name(), RgbImage::packed(bg.as_raw(), bg.width(), bg.height()))?;
-            let (m, _) = sub.subtract_matte(&plate, RgbImage::packed(img.as_raw(), img.width(), img.height()))?;
+            let plate = CleanPlate::new(
+                cam.name(),
+                RgbImage::packed(bg.as_raw(), bg.width(), bg.height()),
+            )?;
+            let (m, _) = sub.subtract_matte(
+                &plate,
+                RgbImage::packed(img.as_raw(), img.width(), img.height()),
+            )?;
             cams.push(fit_camera(cam, img.width(), img.height(), &ipath)?);
             mattes.push(m);
         }
     } else {
-        return Err("give --mattes DIR, or --images DIR with --background DIR".to_string().into());
+        return Err("give --mattes DIR, or --images DIR with --background DIR"
+            .to_string()
+            .into());
     }
     if cams.is_empty() {
         return Err(format!(
@@ -167,11 +186,20 @@ pub fn run(args: PvhArgs) -> CliResult {
     let center = match args.center {
         Some(c) => c,
         None => {
-            let mut loc = Locator::new(&rig, builder.clone(), LocateOptions { box_edge: args.edge, ..Default::default() })?;
+            let mut loc = Locator::new(
+                &rig,
+                builder.clone(),
+                LocateOptions {
+                    box_edge: args.edge,
+                    ..Default::default()
+                },
+            )?;
             let mut found = Vec::new();
             loc.find(&views, &mut found)?;
             let Some(s) = found.first() else {
-                return Err("no person found in the capture volume; give --center X,Y,Z".to_string().into());
+                return Err("no person found in the capture volume; give --center X,Y,Z"
+                    .to_string()
+                    .into());
             };
             eprintln!(
                 "found {} person(s); using the largest at ({:.3}, {:.3}, {:.3}), {:.2} m tall",
@@ -222,8 +250,11 @@ pub fn write_outputs(out: &Path, vol: &Volume, rig: &Rig) -> CliResult {
         "cameras": rig.names(),
     });
     let json = out.with_extension("json");
-    std::fs::write(&json, serde_json::to_string_pretty(&meta).unwrap_or_default() + "\n")
-        .map_err(|e| format!("{}: {e}", json.display()))?;
+    std::fs::write(
+        &json,
+        serde_json::to_string_pretty(&meta).unwrap_or_default() + "\n",
+    )
+    .map_err(|e| format!("{}: {e}", json.display()))?;
     let png = out.with_extension("png");
     render::overview(&vol.data.view(), 256)
         .save(&png)

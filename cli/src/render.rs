@@ -27,8 +27,16 @@ fn trilinear(v: &ArrayView3<f32>, x: f64, y: f64, z: f64) -> f32 {
     let cy = y.clamp(0.0, (h - 1) as f64);
     let cz = z.clamp(0.0, (d - 1) as f64);
     let (x0, y0, z0) = (cx as usize, cy as usize, cz as usize);
-    let (x1, y1, z1) = ((x0 + 1).min(w - 1), (y0 + 1).min(h - 1), (z0 + 1).min(d - 1));
-    let (fx, fy, fz) = ((cx - x0 as f64) as f32, (cy - y0 as f64) as f32, (cz - z0 as f64) as f32);
+    let (x1, y1, z1) = (
+        (x0 + 1).min(w - 1),
+        (y0 + 1).min(h - 1),
+        (z0 + 1).min(d - 1),
+    );
+    let (fx, fy, fz) = (
+        (cx - x0 as f64) as f32,
+        (cy - y0 as f64) as f32,
+        (cz - z0 as f64) as f32,
+    );
     let l = |a: f32, b: f32, t: f32| a + (b - a) * t;
     let c00 = l(v[[z0, y0, x0]], v[[z0, y0, x1]], fx);
     let c01 = l(v[[z0, y1, x0]], v[[z0, y1, x1]], fx);
@@ -39,7 +47,13 @@ fn trilinear(v: &ArrayView3<f32>, x: f64, y: f64, z: f64) -> f32 {
 
 /// A shaded iso-surface (occupancy `threshold`) seen orthographically from `view`,
 /// `size` pixels square, with a light grey floor grid feel left out for clarity.
-pub fn surface(v: &ArrayView3<f32>, threshold: f32, view: View, size: u32, tint: [f32; 3]) -> RgbImage {
+pub fn surface(
+    v: &ArrayView3<f32>,
+    threshold: f32,
+    view: View,
+    size: u32,
+    tint: [f32; 3],
+) -> RgbImage {
     let (d, h, w) = v.dim();
     let n = d.max(h).max(w) as f64;
     let (az, el) = (view.azimuth.to_radians(), view.elevation.to_radians());
@@ -51,8 +65,16 @@ pub fn surface(v: &ArrayView3<f32>, threshold: f32, view: View, size: u32, tint:
         dir[2] * right[0] - dir[0] * right[2],
         dir[0] * right[1] - dir[1] * right[0],
     ];
-    let up = if up[2] < 0.0 { [-up[0], -up[1], -up[2]] } else { up };
-    let centre = [w as f64 / 2.0 - 0.5, h as f64 / 2.0 - 0.5, d as f64 / 2.0 - 0.5];
+    let up = if up[2] < 0.0 {
+        [-up[0], -up[1], -up[2]]
+    } else {
+        up
+    };
+    let centre = [
+        w as f64 / 2.0 - 0.5,
+        h as f64 / 2.0 - 0.5,
+        d as f64 / 2.0 - 0.5,
+    ];
     let half = n * 0.6;
     let light = {
         let l = [0.4 - dir[0], -0.3 - dir[1], 0.8 - dir[2]];
@@ -74,14 +96,24 @@ pub fn surface(v: &ArrayView3<f32>, threshold: f32, view: View, size: u32, tint:
             for s in 0..steps {
                 let t = s as f64 * 0.5;
                 let q = [p[0] + dir[0] * t, p[1] + dir[1] * t, p[2] + dir[2] * t];
-                if q[0] < -0.5 || q[1] < -0.5 || q[2] < -0.5 || q[0] > w as f64 - 0.5 || q[1] > h as f64 - 0.5 || q[2] > d as f64 - 0.5 {
+                if q[0] < -0.5
+                    || q[1] < -0.5
+                    || q[2] < -0.5
+                    || q[0] > w as f64 - 0.5
+                    || q[1] > h as f64 - 0.5
+                    || q[2] > d as f64 - 0.5
+                {
                     prev = 0.0;
                     continue;
                 }
                 let val = trilinear(v, q[0], q[1], q[2]);
                 if val >= threshold {
                     // Refine between the previous and this sample.
-                    let f = if val > prev { ((threshold - prev) / (val - prev)).clamp(0.0, 1.0) as f64 } else { 0.0 };
+                    let f = if val > prev {
+                        ((threshold - prev) / (val - prev)).clamp(0.0, 1.0) as f64
+                    } else {
+                        0.0
+                    };
                     let tt = t - 0.5 * (1.0 - f);
                     hit = Some([p[0] + dir[0] * tt, p[1] + dir[1] * tt, p[2] + dir[2] * tt]);
                     break;
@@ -96,7 +128,10 @@ pub fn surface(v: &ArrayView3<f32>, threshold: f32, view: View, size: u32, tint:
                 ];
                 let m = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt().max(1e-6);
                 let nrm = [-g[0] / m, -g[1] / m, -g[2] / m];
-                let lam = (nrm[0] as f64 * light[0] + nrm[1] as f64 * light[1] + nrm[2] as f64 * light[2]).max(0.0);
+                let lam = (nrm[0] as f64 * light[0]
+                    + nrm[1] as f64 * light[1]
+                    + nrm[2] as f64 * light[2])
+                    .max(0.0);
                 let shade = (0.25 + 0.75 * lam) as f32;
                 img.put_pixel(
                     px,
@@ -144,7 +179,8 @@ pub fn mip(v: &ArrayView3<f32>, axis: usize, size: u32) -> RgbImage {
 /// Paste pictures side by side with a small gap.
 pub fn row(images: &[RgbImage]) -> RgbImage {
     let gap = 4;
-    let w: u32 = images.iter().map(|i| i.width()).sum::<u32>() + gap * images.len().saturating_sub(1) as u32;
+    let w: u32 =
+        images.iter().map(|i| i.width()).sum::<u32>() + gap * images.len().saturating_sub(1) as u32;
     let h = images.iter().map(|i| i.height()).max().unwrap_or(1);
     let mut out = RgbImage::from_pixel(w.max(1), h, Rgb([255, 255, 255]));
     let mut x0 = 0;

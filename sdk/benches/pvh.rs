@@ -40,8 +40,14 @@ fn mattes(rig: &Rig) -> Vec<Vec<u8>> {
                 let p = Point3::new(0.0, 0.0, z);
                 let Some(px) = c.project(&p) else { continue };
                 let r = 1400.0 * 0.25 / (p - c.center()).norm();
-                let (x0, x1) = ((px.x - r).max(0.0) as usize, (px.x + r).min(1919.0) as usize);
-                let (y0, y1) = ((px.y - r).max(0.0) as usize, (px.y + r).min(1079.0) as usize);
+                let (x0, x1) = (
+                    (px.x - r).max(0.0) as usize,
+                    (px.x + r).min(1919.0) as usize,
+                );
+                let (y0, y1) = (
+                    (px.y - r).max(0.0) as usize,
+                    (px.y + r).min(1079.0) as usize,
+                );
                 for y in y0..=y1 {
                     for x in x0..=x1 {
                         let d2 = (x as f64 - px.x).powi(2) + (y as f64 - px.y).powi(2);
@@ -63,13 +69,24 @@ fn bench(c: &mut Criterion) {
         .iter()
         .map(|d| MatteView::u8(d, 1920, 1080, 1920).unwrap())
         .collect();
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
     for (combine, tag) in [
         (Combine::Product, "product"),
         (Combine::Robust { tolerate: 1 }, "robust1"),
     ] {
         for threads in [1, 2] {
-            let b = PvhBuilder::new(&rig, PvhOptions { combine, min_views: 2, threads }).unwrap();
+            let b = PvhBuilder::new(
+                &rig,
+                PvhOptions {
+                    combine,
+                    min_views: 2,
+                    threads,
+                },
+            )
+            .unwrap();
             for res in [32, 128] {
                 let g = Grid::for_rig(&rig, Point3::new(0.0, 0.0, 1.0), 2.2, res).unwrap();
                 let mut out = vec![0.0f32; g.len()];

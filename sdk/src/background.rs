@@ -1,6 +1,6 @@
 //! Background subtraction: an RGB image and a clean plate (the same camera, empty
 //! scene) in, a soft matte (foreground probability per pixel) out, as the paper does
-//! for its outdoor footage.
+//! for its outdoor footage: a per-pixel difference in HSV through a soft threshold.
 //!
 //! # Method
 //!
@@ -9,8 +9,9 @@
 //!    image.
 //! 2. **Exposure compensation** (optional, [`BackgroundOptions::exposure_compensation`]).
 //!    On a regular subsample of pixels (every [`BackgroundOptions::exposure_step`]-th
-//!    pixel in x and y) the ratio of image value to plate value is taken, and its
-//!    median is the global exposure gain `g` (clamped to [[`MIN_EXPOSURE_GAIN`],
+//!    pixel in x and y, skipping plate pixels that are nearly black and pixels that
+//!    may be clipped) the ratio of image value to plate value is taken; its median is
+//!    the global exposure gain `g` (clamped to [[`MIN_EXPOSURE_GAIN`],
 //!    [`MAX_EXPOSURE_GAIN`]]). The median ignores the foreground as long as it covers
 //!    less than half of the usable samples. The image's value is divided by `g` before
 //!    differencing; hue and saturation do not change under a global gain.
@@ -25,43 +26,61 @@
 //!
 //!    where `circ` is the circular distance on the hue circle (`0..=0.5` turns, so the
 //!    hue term lies in `0..=hue_weight`). Hue is scaled by the smaller saturation
-//!    because hue means nothing for grey pixels; the value term is weighted low so that
-//!    shadows and lighting changes, which mostly change value, count less than changes
-//!    of colour.
+//!    because hue means nothing for grey pixels; the value term is weighted lower so
+//!    that shadows and lighting changes, which mostly change value, count less than
+//!    changes of colour. `d` is capped at `lo + hi`, which maps to 1 either way.
 //! 4. **Spatial smoothing** (optional, [`BackgroundOptions::smoothing_radius`]): a box
 //!    filter of radius `r` (a `(2r+1)^2` window, shrunk at the borders) over `d`, which
-//!    suppresses JPEG block noise and isolated pixels.
-//! 5. **Soft threshold**: the matte is `smoothstep(lo, hi, d)`: 0 below
-//!    [`BackgroundOptions::lo`], 1 above [`BackgroundOptions::hi`], a cubic ramp
+//!    suppresses JPEG block noise and isolated pixels. Thanks to the cap, a strongly
+//!    different pixel counts no more than a just-certain one, so an edge stays where
+//!    the window is half covered (no dilation) and foreground thinner than about `r`
+//!    pixels fades.
+//! 5. **Soft threshold**: the matte is `smoothstep(lo, hi, d)`: 0 at or below
+//!    [`BackgroundOptions::lo`], 1 at or above [`BackgroundOptions::hi`], a cubic ramp
 //!    between.
 //!
 //! # Cost
 //!
-//! [`BackgroundSubtractor`] owns all scratch memory and reuses it: once it has seen an
-//! image of the largest size it will get, a call allocates nothing. One subtractor can
-//! serve every camera (sequentially); use one per thread to run cameras in parallel.
+//! [`BackgroundSubtractor`] owns all scratch memory (a few rows) and reuses it: once it
+//! has seen an image of the largest size it will get, a call allocates nothing. One
+//! subtractor can serve every camera in turn; use one per thread to run cameras in
+//! parallel. A [`CleanPlate`] takes 5 bytes per pixel (10 MB at 1920x1080).
+//!
+//! One 1920x1080 frame takes about 4.5 ms on one core with the defaults (x86-64 with
+//! AVX2, which is detected at run time and used when present; about 10 ms with the
+//! baseline SSE2 code), 3 ms without smoothing. Results do not depend on the code path.
 //!
 //! # Bad clean plates
 //!
 //! The method needs a plate that shows the same scene as the image up to a global
-//! exposure change. A plate of another scene (for example a uniform placeholder frame
-//! such as the green frames of Panoptic views 00_08 / 00_29) cannot be rescued: most
-//! pixels differ in hue and saturation, so the matte is close to 1 almost everywhere,
-//! which a product-of-views visual hull treats as a view that carves nothing.
-//! [`BackgroundStats::foreground_fraction`] above about 0.5 flags such a view.
+//! exposure change. A plate of another scene cannot be rescued: for example Panoptic
+//! 150821_dance1 views 00_08 and 00_29, whose frame 0 is a uniform green placeholder
+//! rather than an under-exposed plate, differ from the image in hue and saturation
+//! almost everywhere, so their matte is 1 almost everywhere, which a product-of-views
+//! visual hull treats as a view that carves nothing.
+//! [`BackgroundStats::foreground_fraction`] well above the subject's share of the image
+//! (say above 0.5) flags such a view.
+//!
+//! # Example
 //!
 //! ```
 //! use pvhpose::background::{BackgroundOptions, BackgroundSubtractor, CleanPlate, RgbImage};
 //! # fn main() -> pvhpose::Result<()> {
-//! let (w, h) = (64u32, 48u32);
-//! let plate_px = vec![200u8; (w * h * 3) as usize];
+//! let (w, h) = (64usize, 48usize);
+//! let plate_px = vec![200u8; w * h * 3];
 //! let mut image_px = plate_px.clone();
-//! image_px[..3].copy_from_slice(&[250, 20, 20]); // one red pixel
-//! let plate = CleanPlate::new("cam0", RgbImage::packed(&plate_px, w, h))?;
+//! for y in 10..30 {
+//!     for x in 20..40 {
+//!         image_px[3 * (y * w + x)..][..3].copy_from_slice(&[250, 20, 20]); // red square
+//!     }
+//! }
+//! let plate = CleanPlate::new("cam0", RgbImage::packed(&plate_px, w as u32, h as u32))?;
 //! let mut sub = BackgroundSubtractor::new(BackgroundOptions::default())?;
-//! let mut matte = vec![0.0f32; (w * h) as usize];
-//! let stats = sub.subtract(&plate, RgbImage::packed(&image_px, w, h), &mut matte)?;
-//! assert!(stats.foreground_fraction < 0.01);
+//! let mut matte = vec![0.0f32; w * h]; // reuse this buffer frame after frame
+//! let image = RgbImage::packed(&image_px, w as u32, h as u32);
+//! let stats = sub.subtract(&plate, image, &mut matte)?;
+//! assert!(matte[20 * w + 30] > 0.99 && matte[0] == 0.0);
+//! assert!((stats.foreground_fraction - 400.0 / (64.0 * 48.0)).abs() < 0.01);
 //! # Ok(())
 //! # }
 //! ```
@@ -109,7 +128,8 @@ impl<'a> RgbImage<'a> {
 
     /// A tightly packed image (`stride = 3 * width`).
     pub fn packed(data: &'a [u8], width: u32, height: u32) -> Self {
-        RgbImage::new(data, width, height, 3 * width as usize)
+        let stride = (width as usize).saturating_mul(3);
+        RgbImage::new(data, width, height, stride)
     }
 
     /// Width in pixels.
@@ -140,7 +160,12 @@ impl<'a> RgbImage<'a> {
                 self.width, self.height
             )));
         }
-        let row = 3 * self.width as usize;
+        let row = (self.width as usize).checked_mul(3).ok_or_else(|| {
+            bad(format!(
+                "{} pixels per row overflows the address space",
+                self.width
+            ))
+        })?;
         if self.stride < row {
             return Err(bad(format!(
                 "row stride of {} bytes is less than 3 x width = {row} bytes; expected \
@@ -178,34 +203,48 @@ impl<'a> RgbImage<'a> {
     }
 }
 
-/// Parameters of background subtraction. Every field is documented with its default
-/// ([`BackgroundOptions::default`]); the defaults were tuned on CMU Panoptic Studio HD
-/// frames (an indoor dome: white walls, a grey floor, a dancer in dark clothes) at
-/// 1920x1080 and at 480x270.
+/// Parameters of background subtraction, with the defaults of
+/// [`BackgroundOptions::default`].
+///
+/// The defaults were tuned on CMU Panoptic Studio HD frames (an indoor dome: white
+/// walls, a grey floor, a dancer in dark clothes; 1920x1080 and 480x270 copies). There
+/// the static background stays below a distance of about 0.05 after smoothing, the
+/// dancer's soft shadow on the floor reaches about 0.07-0.1 and the dark clothes 0.2
+/// to 0.4 (most of the contrast is in value, the scene being nearly grey). With
+/// `lo = 0.10, hi = 0.20` the shadow stays out and the body has no holes except where
+/// it is dark on a dark background; `lo = 0.07` lets the shadow in, `lo = 0.15` opens
+/// holes in the body, and a value weight of 1 brings the shadow back.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BackgroundOptions {
     /// Weight of the hue difference. The hue term is
     /// `hue_weight * min(s, s') * 2 * circ(h - h')`, so it reaches `hue_weight` only
-    /// for fully saturated opposite hues. Default 1.0.
+    /// for fully saturated opposite hues. Default 1.0: a saturated colour change is as
+    /// decisive as a full saturation change.
     pub hue_weight: f32,
-    /// Weight of the absolute saturation difference `|s - s'|`. Default 1.0.
+    /// Weight of the absolute saturation difference `|s - s'|` (skin, coloured clothes
+    /// on a grey background). Default 1.0.
     pub saturation_weight: f32,
     /// Weight of the absolute value difference `|v / g - v'|` (after exposure
-    /// compensation by the gain `g`). Kept below the colour weights so that shadows
-    /// and lighting changes count less. Default 0.5.
+    /// compensation by the gain `g`). Half the colour weights, so that shadows and
+    /// lighting changes count less, yet dark clothes on a light background
+    /// (a value difference of 0.4 or more) are certain foreground. Default 0.5.
     pub value_weight: f32,
-    /// Distances at or below `lo` give a matte of 0. Default 0.10.
+    /// Distances at or below `lo` give a matte of 0 (`lo >= 0`). Default 0.10, about
+    /// twice the static background's distance (JPEG noise, slight lighting changes).
     pub lo: f32,
     /// Distances at or above `hi` give a matte of 1 (`hi > lo`). Default 0.20.
     pub hi: f32,
     /// Estimate a global exposure gain (median ratio of image to plate value over a
-    /// subsample) and divide it out before differencing. Default true.
+    /// subsample) and divide it out before differencing. Costs about 0.2 ms per
+    /// 1920x1080 frame. Default true.
     pub exposure_compensation: bool,
     /// Sampling step in pixels, in x and y, for the exposure estimate (at least 1).
-    /// Default 8 (about 32,000 samples on a 1920x1080 image).
+    /// Default 8 (about 32,000 samples on a 1920x1080 image, 2,000 at 480x270).
     pub exposure_step: u32,
     /// Radius in pixels of the box filter over the distance image (0 = no smoothing,
-    /// at most [`MAX_SMOOTHING_RADIUS`]). Default 2 (a 5x5 window).
+    /// at most [`MAX_SMOOTHING_RADIUS`]). Default 2 (a 5x5 window): removes JPEG noise
+    /// and isolated pixels at 1920x1080 and keeps fingers; scale it with the image
+    /// (1 or 2 at 480x270).
     pub smoothing_radius: u32,
 }
 
@@ -306,16 +345,24 @@ fn hsv_f32(r: f32, g: f32, b: f32) -> (f32, f32, f32) {
 }
 
 /// A clean plate (the camera's view of the empty scene) converted to HSV once, for
-/// [`BackgroundSubtractor::subtract`]. About 12 bytes per pixel (24 MB at 1920x1080).
+/// [`BackgroundSubtractor::subtract`]: 5 bytes per pixel (10 MB at 1920x1080).
 #[derive(Clone, Debug)]
 pub struct CleanPlate {
     camera: String,
     width: u32,
     height: u32,
-    hue: Vec<f32>,
-    sat: Vec<f32>,
-    val: Vec<f32>,
+    /// Hue in 1/65536 turns.
+    hue: Vec<u16>,
+    /// Saturation in 1/65535.
+    sat: Vec<u16>,
+    /// Value as max(R, G, B), exact.
+    val: Vec<u8>,
 }
+
+/// Scale of [`CleanPlate`]'s hue.
+const HUE_SCALE: f32 = 65536.0;
+/// Scale of [`CleanPlate`]'s saturation.
+const SAT_SCALE: f32 = 65535.0;
 
 impl CleanPlate {
     /// Convert `plate`, the clean plate of camera `camera` (the name only goes into
@@ -331,10 +378,11 @@ impl CleanPlate {
         let mut val = Vec::with_capacity(n);
         for y in 0..h {
             for px in plate.row(y).chunks_exact(3) {
-                let (ph, ps, pv) = hsv(px[0], px[1], px[2]);
-                hue.push(ph);
-                sat.push(ps);
-                val.push(pv);
+                let (ph, ps, _) = hsv(px[0], px[1], px[2]);
+                // Hue 1.0 (from rounding) wraps to 0, the same hue.
+                hue.push(((ph * HUE_SCALE).round() as u32 & 0xffff) as u16);
+                sat.push((ps * SAT_SCALE).round() as u16);
+                val.push(px[0].max(px[1]).max(px[2]));
             }
         }
         Ok(CleanPlate {
@@ -493,7 +541,7 @@ impl BackgroundSubtractor {
             let pv = &plate.val[y * w..(y + 1) * w];
             let mut x = step / 2 % w;
             while x < w {
-                let p = pv[x];
+                let p = pv[x] as f32 * (1.0 / 255.0);
                 let px = &src[3 * x..3 * x + 3];
                 let v = px[0].max(px[1]).max(px[2]) as f32 * (1.0 / 255.0);
                 if p > EXPOSURE_MIN_PLATE_VALUE && p < EXPOSURE_MAX_VALUE && v < EXPOSURE_MAX_VALUE
@@ -742,11 +790,15 @@ fn distance_row(
     let pv = &plate.val[base..base + n];
     for i in 0..n {
         let (ih, is, iv) = hsv_f32(rr[i], gg[i], bb[i]);
-        let dh = (ih - ph[i]).abs();
+        let (ph, ps) = (
+            ph[i] as f32 * (1.0 / HUE_SCALE),
+            ps[i] as f32 * (1.0 / SAT_SCALE),
+        );
+        let pv = pv[i] as f32 * (1.0 / 255.0);
+        let dh = (ih - ph).abs();
         let dh = fmin(dh, 1.0 - dh);
-        let d = p.wh * fmin(is, ps[i]) * dh
-            + p.ws * (is - ps[i]).abs()
-            + p.wv * (iv * p.inv_gain - pv[i]).abs();
+        let d =
+            p.wh * fmin(is, ps) * dh + p.ws * (is - ps).abs() + p.wv * (iv * p.inv_gain - pv).abs();
         dst[i] = fmin(d, p.cap);
     }
 }

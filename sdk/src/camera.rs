@@ -317,7 +317,9 @@ impl Camera {
                 "contains NaN or infinity; expected a finite translation in metres",
             ));
         }
-        let rtr_err = (rotation.transpose() * rotation - Matrix3::identity()).abs().max();
+        let rtr_err = (rotation.transpose() * rotation - Matrix3::identity())
+            .abs()
+            .max();
         let det = rotation.determinant();
         if rtr_err > ORTHONORMAL_TOL || (det - 1.0).abs() > ORTHONORMAL_TOL {
             return Err(Error::camera(

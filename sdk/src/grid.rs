@@ -25,7 +25,12 @@ pub struct Grid {
 impl Grid {
     /// A grid of `res`^3 voxels over a cube of `edge` metres centred at `center`, with
     /// grid-to-world rotation `rotation`.
-    pub fn new(center: Point3<f64>, edge: f64, res: usize, rotation: Rotation3<f64>) -> Result<Grid> {
+    pub fn new(
+        center: Point3<f64>,
+        edge: f64,
+        res: usize,
+        rotation: Rotation3<f64>,
+    ) -> Result<Grid> {
         if !center.coords.iter().all(|v| v.is_finite()) {
             return Err(Error::InvalidGrid(format!(
                 "centre {:?} is not finite; expected a point in metres",

@@ -31,6 +31,7 @@ pub mod matte;
 pub mod pvh;
 pub mod resample;
 pub mod rig;
+pub mod skeleton;
 
 pub use camera::{Camera, Distortion, Intrinsics, Ray};
 pub use error::{Error, Result};

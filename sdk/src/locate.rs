@@ -143,7 +143,8 @@ impl Locator {
     /// largest first, and returns how many there are.
     pub fn find(&mut self, mattes: &[MatteView<'_>], out: &mut Vec<Subject>) -> Result<usize> {
         out.clear();
-        self.builder.build_into(&self.grid, mattes, &mut self.coarse)?;
+        self.builder
+            .build_into(&self.grid, mattes, &mut self.coarse)?;
         let n = self.grid.res();
         let v = self.grid.voxel_size();
         let voxel_volume = v * v * v;
@@ -215,9 +216,9 @@ impl Locator {
                         hi[a] as f64 + 0.5
                     }
                 };
-                let p = self
-                    .grid
-                    .grid_to_world(&self.grid.index_to_local(pick(0), pick(1), pick(2)));
+                let p =
+                    self.grid
+                        .grid_to_world(&self.grid.index_to_local(pick(0), pick(1), pick(2)));
                 for a in 0..3 {
                     min[a] = min[a].min(p[a]);
                     max[a] = max[a].max(p[a]);

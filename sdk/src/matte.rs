@@ -218,7 +218,10 @@ mod tests {
         assert!((m.sample(0.5, 0.0) - 0.5).abs() < 1e-6);
         assert!((m.sample(0.0, 0.5) - 0.5).abs() < 1e-6);
         assert!((m.sample(2.0, 0.0)).abs() < 1e-6);
-        assert!((m.sample(9.0, 9.0) - 1.0).abs() < 1e-6, "clamped to the corner");
+        assert!(
+            (m.sample(9.0, 9.0) - 1.0).abs() < 1e-6,
+            "clamped to the corner"
+        );
     }
 
     #[test]

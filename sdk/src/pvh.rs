@@ -220,7 +220,11 @@ impl PvhBuilder {
         if out.len() != grid.len() {
             return Err(Error::arg(
                 "out",
-                format!("{} values; expected {} for a {n}^3 grid", out.len(), grid.len()),
+                format!(
+                    "{} values; expected {} for a {n}^3 grid",
+                    out.len(),
+                    grid.len()
+                ),
             ));
         }
         // First camera (index + 1) whose f32 matte gave a value outside [0, 1].

@@ -140,8 +140,7 @@ impl Aabb {
     }
     fn validate(&self) -> Result<()> {
         for i in 0..3 {
-            if !self.min[i].is_finite() || !self.max[i].is_finite() || self.min[i] >= self.max[i]
-            {
+            if !self.min[i].is_finite() || !self.max[i].is_finite() || self.min[i] >= self.max[i] {
                 return Err(Error::arg(
                     "capture_volume",
                     format!(
@@ -344,10 +343,7 @@ pub fn grid_rotation_for(up: Axis) -> Rotation3<f64> {
 }
 
 fn infer_up(cameras: &[Camera]) -> Axis {
-    let sum: Vector3<f64> = cameras
-        .iter()
-        .map(|c| c.image_up().into_inner())
-        .sum();
+    let sum: Vector3<f64> = cameras.iter().map(|c| c.image_up().into_inner()).sum();
     Axis::nearest(&Unit::new_normalize(sum + Vector3::new(0.0, 0.0, 1e-12)))
 }
 

@@ -92,7 +92,10 @@ pub fn parse(text: &str, path: &Path, _opts: &LoadOptions) -> Result<Rig> {
             return Err(Error::camera(
                 &c.name,
                 "K",
-                format!("{:?}; expected [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]", c.k),
+                format!(
+                    "{:?}; expected [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]",
+                    c.k
+                ),
             ));
         }
         let k = Intrinsics {

@@ -125,5 +125,8 @@ pub fn detect(text: &str) -> Option<Format> {
 
 /// Turn a serde_json error into a located calibration error.
 pub(crate) fn json_error(path: &Path, e: serde_json::Error) -> Error {
-    Error::calib(path, format!("line {}, column {}: {e}", e.line(), e.column()))
+    Error::calib(
+        path,
+        format!("line {}, column {}: {e}", e.line(), e.column()),
+    )
 }

@@ -72,8 +72,8 @@ pub fn parse(text: &str, path: &Path, opts: &LoadOptions) -> Result<Rig> {
             skew: c.k[0][1],
         };
         let r = Matrix3::from_row_slice(&[
-            c.r[0][0], c.r[0][1], c.r[0][2], c.r[1][0], c.r[1][1], c.r[1][2], c.r[2][0],
-            c.r[2][1], c.r[2][2],
+            c.r[0][0], c.r[0][1], c.r[0][2], c.r[1][0], c.r[1][1], c.r[1][2], c.r[2][0], c.r[2][1],
+            c.r[2][2],
         ]);
         let t = Vector3::new(c.t[0][0], c.t[1][0], c.t[2][0]) * 0.01;
         cameras.push(Camera::new(

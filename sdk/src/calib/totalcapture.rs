@@ -50,7 +50,10 @@ impl<'a> Lines<'a> {
             let vals = vals.map_err(|e| {
                 Error::calib(
                     self.path,
-                    format!("line {}: `{line}`: {e}; expected {what} ({n} numbers)", i + 1),
+                    format!(
+                        "line {}: `{line}`: {e}; expected {what} ({n} numbers)",
+                        i + 1
+                    ),
                 )
             })?;
             if vals.len() != n {
@@ -93,7 +96,10 @@ pub fn parse(text: &str, path: &Path, opts: &LoadOptions) -> Result<Rig> {
     let mut cameras = Vec::with_capacity(n);
     for c in 0..n {
         let name = format!("cam{}", c + 1);
-        let (line, b) = lines.numbers(4, &format!("{name} image bounds `min_row max_row min_col max_col`"))?;
+        let (line, b) = lines.numbers(
+            4,
+            &format!("{name} image bounds `min_row max_row min_col max_col`"),
+        )?;
         let height = b[1] - b[0] + 1.0;
         let width = b[3] - b[2] + 1.0;
         if b.iter().any(|v| v.fract() != 0.0) || width < 1.0 || height < 1.0 {
@@ -106,11 +112,17 @@ pub fn parse(text: &str, path: &Path, opts: &LoadOptions) -> Result<Rig> {
             ));
         }
         if width > u32::MAX as f64 || height > u32::MAX as f64 {
-            return Err(Error::camera(&name, "width", format!("{width}x{height} pixels is too large")));
+            return Err(Error::camera(
+                &name,
+                "width",
+                format!("{width}x{height} pixels is too large"),
+            ));
         }
         let (_, k) = lines.numbers(4, &format!("{name} intrinsics `fx fy cx cy`"))?;
         let d = if order > 0 {
-            lines.numbers(order, &format!("{name} distortion ({order} radial terms)"))?.1
+            lines
+                .numbers(order, &format!("{name} distortion ({order} radial terms)"))?
+                .1
         } else {
             Vec::new()
         };
