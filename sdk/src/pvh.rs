@@ -150,6 +150,20 @@ struct RowCam {
     step: [f32; 3],
 }
 
+impl RowCam {
+    /// Camera-frame position of voxel `i` of the row (multiplied, not accumulated, so
+    /// that rounding does not drift along the row).
+    #[inline(always)]
+    fn at(&self, i: usize) -> [f32; 3] {
+        let fi = i as f32;
+        [
+            self.p0[0] + fi * self.step[0],
+            self.p0[1] + fi * self.step[1],
+            self.p0[2] + fi * self.step[2],
+        ]
+    }
+}
+
 impl PvhBuilder {
     /// Prepare for `rig` with `opts`.
     pub fn new(rig: &Rig, opts: PvhOptions) -> Result<PvhBuilder> {
@@ -287,21 +301,16 @@ impl PvhBuilder {
                         if out[i] == 0.0 {
                             continue;
                         }
-                        let fi = i as f32;
-                        let p = [
-                            rc.p0[0] + fi * rc.step[0],
-                            rc.p0[1] + fi * rc.step[1],
-                            rc.p0[2] + fi * rc.step[2],
-                        ];
-                        if let Some((u, v)) = pr.pixel(p) {
-                            let s = matte.sample(u, v);
-                            if check && !(0.0..=1.0).contains(&s) {
-                                bad.get_or_insert(ci);
-                                continue;
-                            }
-                            out[i] *= s;
-                            views[i] += 1;
+                        let Some((u, v)) = pr.pixel(rc.at(i)) else {
+                            continue;
+                        };
+                        let s = matte.sample(u, v);
+                        if check && !(0.0..=1.0).contains(&s) {
+                            bad.get_or_insert(ci);
+                            continue;
                         }
+                        out[i] *= s;
+                        views[i] += 1;
                     }
                 }
                 let min = self.opts.min_views as u16;
@@ -325,13 +334,9 @@ impl PvhBuilder {
                         if out[i] == 0.0 {
                             continue;
                         }
-                        let fi = i as f32;
-                        let p = [
-                            rc.p0[0] + fi * rc.step[0],
-                            rc.p0[1] + fi * rc.step[1],
-                            rc.p0[2] + fi * rc.step[2],
-                        ];
-                        let Some((u, v)) = pr.pixel(p) else { continue };
+                        let Some((u, v)) = pr.pixel(rc.at(i)) else {
+                            continue;
+                        };
                         let s = matte.sample(u, v);
                         if check && !(0.0..=1.0).contains(&s) {
                             bad.get_or_insert(ci);
