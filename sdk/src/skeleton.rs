@@ -10,8 +10,8 @@
 //! | index | name | where it is |
 //! |---|---|---|
 //! | 0 | `pelvis` | the root: the midpoint of the two hip-joint centres (`l_hip`, `r_hip`) |
-//! | 1 | `spine` | the lumbar spine, roughly 40 % of the way up from `pelvis` to `neck`: the source's lower-back / abdomen joint |
-//! | 2 | `chest` | the thoracic spine, roughly 65 % of the way up from `pelvis` to `neck`: the source's chest / upper-spine joint |
+//! | 1 | `spine` | the lumbar spine, 35-50 % of the way up from `pelvis` to `neck`: the source's lower-back / abdomen joint |
+//! | 2 | `chest` | the thoracic spine, 55-70 % of the way up from `pelvis` to `neck`: the source's chest / upper-spine joint |
 //! | 3 | `neck` | the base of the neck (about C7), level with the clavicles' medial ends |
 //! | 4 | `head` | the head joint: where the head pivots on the neck (skull base to mid-neck, depending on the source) |
 //! | 5 | `head_top` | the crown, the highest point of the skull when upright |
@@ -49,9 +49,9 @@ pub type Pose = [[f32; 3]; NUM_JOINTS];
 pub enum Joint {
     /// The root: midpoint of the two hip-joint centres.
     Pelvis = 0,
-    /// Lumbar spine (about 40 % from pelvis to neck).
+    /// Lumbar spine (35-50 % of the way from pelvis to neck).
     Spine = 1,
-    /// Thoracic spine (about 65 % from pelvis to neck).
+    /// Thoracic spine (55-70 % of the way from pelvis to neck).
     Chest = 2,
     /// Base of the neck (about C7).
     Neck = 3,

@@ -1,0 +1,194 @@
+//! Bodies: what the virtual cameras film and what the truth volumes voxelise.
+//!
+//! A [`BodyModel`] is one synthetic subject's fixed shape; posed by a canonical
+//! 26-joint [`Pose`] it gives a [`PosedBody`], which renders anti-aliased silhouettes
+//! and its true occupancy on any voxel grid. Two models exist: the fast parametric
+//! [`CapsuleBody`] here, and the MakeHuman mesh (`makehuman`).
+
+use nalgebra::Point3;
+use pvhpose::skeleton::{Joint, Pose};
+use pvhpose::{Aabb, Camera, Grid};
+
+use crate::silhouette::{self, Capsule, RayTable};
+
+/// A body in one pose.
+pub trait PosedBody {
+    /// Anti-aliased silhouette coverage seen by `cam` into `out` (`width * height`,
+    /// row-major, values in [0, 1]); `rays` is `cam`'s ray table.
+    fn silhouette(&self, cam: &Camera, rays: &RayTable, out: &mut [f32]);
+    /// True occupancy on `grid` into `out` (`res^3`, `[k][j][i]`): the fraction of each
+    /// voxel inside the body, anti-aliased over about one voxel at the surface.
+    fn occupancy(&self, grid: &Grid, out: &mut [f32]);
+    /// World bounds of the body.
+    fn bounds(&self) -> Aabb;
+}
+
+/// A subject's body shape, posed by joint positions.
+pub trait BodyModel: Send + Sync {
+    /// The posed body.
+    type Posed: PosedBody;
+    /// Pose the body. `pose` is in metres, z up, and already carries the subject's
+    /// proportions.
+    fn pose(&self, pose: &Pose) -> Self::Posed;
+}
+
+/// Capsule radii of the parametric body, metres, before the subject's girth factor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CapsuleBody {
+    /// Multiplies every radius (0.8 slim to 1.3 heavy).
+    pub girth: f64,
+    /// Extra factor for the trunk (belly and hips).
+    pub trunk: f64,
+    /// Extra factor for the limbs (muscle).
+    pub limbs: f64,
+}
+
+impl Default for CapsuleBody {
+    fn default() -> Self {
+        CapsuleBody {
+            girth: 1.0,
+            trunk: 1.0,
+            limbs: 1.0,
+        }
+    }
+}
+
+/// (from, to, base radius, is trunk) for the parametric body.
+const SEGMENTS: [(Joint, Joint, f64, bool); 25] = {
+    use Joint::*;
+    [
+        (Pelvis, Spine, 0.115, true),
+        (Spine, Chest, 0.12, true),
+        (Chest, Neck, 0.105, true),
+        (LHip, RHip, 0.085, true),
+        (LHip, LShoulder, 0.065, true),
+        (RHip, RShoulder, 0.065, true),
+        (LClavicle, LShoulder, 0.055, true),
+        (RClavicle, RShoulder, 0.055, true),
+        (Neck, Head, 0.055, false),
+        (Head, HeadTop, 0.095, false),
+        (LShoulder, LElbow, 0.05, false),
+        (LElbow, LWrist, 0.04, false),
+        (LWrist, LHand, 0.035, false),
+        (LHand, LHandTip, 0.025, false),
+        (RShoulder, RElbow, 0.05, false),
+        (RElbow, RWrist, 0.04, false),
+        (RWrist, RHand, 0.035, false),
+        (RHand, RHandTip, 0.025, false),
+        (LHip, LKnee, 0.075, false),
+        (LKnee, LAnkle, 0.05, false),
+        (LAnkle, LToe, 0.04, false),
+        (RHip, RKnee, 0.075, false),
+        (RKnee, RAnkle, 0.05, false),
+        (RAnkle, RToe, 0.04, false),
+        (Pelvis, Chest, 0.11, true),
+    ]
+};
+
+/// A posed capsule body.
+#[derive(Clone, Debug)]
+pub struct PosedCapsules {
+    /// The capsules.
+    pub capsules: Vec<Capsule>,
+}
+
+impl BodyModel for CapsuleBody {
+    type Posed = PosedCapsules;
+    fn pose(&self, pose: &Pose) -> PosedCapsules {
+        let p = |j: Joint| {
+            let v = pose[j as usize];
+            Point3::new(v[0] as f64, v[1] as f64, v[2] as f64)
+        };
+        let mut capsules: Vec<Capsule> = SEGMENTS
+            .iter()
+            .map(|&(a, b, r, trunk)| Capsule {
+                a: p(a),
+                b: p(b),
+                radius: r * self.girth * if trunk { self.trunk } else { self.limbs },
+            })
+            .collect();
+        // The toe joint is the ball of the foot: the foot goes on about 5 cm beyond it.
+        for (ankle, toe) in [(Joint::LAnkle, Joint::LToe), (Joint::RAnkle, Joint::RToe)] {
+            let d = p(toe) - p(ankle);
+            let n = d.norm();
+            if n > 1e-6 {
+                capsules.push(Capsule {
+                    a: p(toe),
+                    b: p(toe) + d / n * 0.05,
+                    radius: 0.03 * self.girth * self.limbs,
+                });
+            }
+        }
+        PosedCapsules { capsules }
+    }
+}
+
+impl PosedBody for PosedCapsules {
+    fn silhouette(&self, cam: &Camera, rays: &RayTable, out: &mut [f32]) {
+        silhouette::render(cam, rays, &self.capsules, out);
+    }
+
+    fn occupancy(&self, grid: &Grid, out: &mut [f32]) {
+        out.fill(0.0);
+        let n = grid.res();
+        if out.len() != grid.len() {
+            return;
+        }
+        let v = grid.voxel_size();
+        for cap in &self.capsules {
+            // Voxel index range of the capsule's bounding box (in the grid frame).
+            let a = grid.world_to_grid(&cap.a);
+            let b = grid.world_to_grid(&cap.b);
+            let mut lo = [0usize; 3];
+            let mut hi = [0usize; 3];
+            let mut empty = false;
+            // Continuous voxel index of a grid-frame coordinate (the same on every axis).
+            let index = |x: f64| x / v + n as f64 * 0.5 - 0.5;
+            for ax in 0..3 {
+                let il = index(a[ax].min(b[ax]) - cap.radius - v).floor();
+                let ih = index(a[ax].max(b[ax]) + cap.radius + v).ceil();
+                if ih < 0.0 || il > (n - 1) as f64 {
+                    empty = true;
+                    break;
+                }
+                lo[ax] = il.max(0.0) as usize;
+                hi[ax] = (ih as usize).min(n - 1);
+            }
+            if empty {
+                continue;
+            }
+            let local = Capsule {
+                a,
+                b,
+                radius: cap.radius,
+            };
+            for k in lo[2]..=hi[2] {
+                for j in lo[1]..=hi[1] {
+                    for i in lo[0]..=hi[0] {
+                        let c = grid.index_to_local(i as f64, j as f64, k as f64);
+                        let d = local.axis_distance(&c) - cap.radius;
+                        let occ = (0.5 - d / v).clamp(0.0, 1.0) as f32;
+                        let o = &mut out[(k * n + j) * n + i];
+                        if occ > *o {
+                            *o = occ;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn bounds(&self) -> Aabb {
+        let mut min = [f64::INFINITY; 3];
+        let mut max = [f64::NEG_INFINITY; 3];
+        for c in &self.capsules {
+            for p in [c.a, c.b] {
+                for ax in 0..3 {
+                    min[ax] = min[ax].min(p[ax] - c.radius);
+                    max[ax] = max[ax].max(p[ax] + c.radius);
+                }
+            }
+        }
+        Aabb { min, max }
+    }
+}
