@@ -9,6 +9,7 @@ mod calib_cmd;
 mod images;
 mod pvh_cmd;
 mod render;
+mod synth_cmd;
 
 #[derive(Parser)]
 #[command(
@@ -30,6 +31,8 @@ enum Command {
     },
     /// Build a probabilistic visual hull from mattes, or from images and clean plates.
     Pvh(pvh_cmd::PvhArgs),
+    /// Make synthetic training and evaluation samples from real motion capture.
+    Synth(synth_cmd::SynthArgs),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +40,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Calib { command } => calib_cmd::run(command),
         Command::Pvh(args) => pvh_cmd::run(args),
+        Command::Synth(args) => synth_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -68,6 +72,12 @@ impl std::fmt::Display for CliError {
 impl From<pvhpose::Error> for CliError {
     fn from(e: pvhpose::Error) -> Self {
         CliError::Sdk(e)
+    }
+}
+
+impl From<pvhpose_synth::Error> for CliError {
+    fn from(e: pvhpose_synth::Error) -> Self {
+        CliError::Msg(e.to_string())
     }
 }
 

@@ -74,7 +74,7 @@ fn parse_point(s: &str) -> Result<Point3<f64>, String> {
     }
 }
 
-fn parse_combine(s: &str) -> Result<Combine, String> {
+pub fn parse_combine(s: &str) -> Result<Combine, String> {
     if s == "product" {
         return Ok(Combine::Product);
     }

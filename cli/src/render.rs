@@ -200,3 +200,61 @@ pub fn overview(v: &ArrayView3<f32>, size: u32) -> RgbImage {
         mip(v, 2, size),
     ])
 }
+
+/// Draw a line (Bresenham), clipped to the image.
+pub fn line(img: &mut RgbImage, a: [f32; 2], b: [f32; 2], color: [u8; 3]) {
+    if !(a.iter().chain(b.iter()).all(|v| v.is_finite())) {
+        return;
+    }
+    let (w, h) = (img.width() as i64, img.height() as i64);
+    let (mut x0, mut y0) = (a[0].round() as i64, a[1].round() as i64);
+    let (x1, y1) = (b[0].round() as i64, b[1].round() as i64);
+    if (x0 - x1).abs() > 4 * w || (y0 - y1).abs() > 4 * h {
+        return;
+    }
+    let dx = (x1 - x0).abs();
+    let dy = -(y1 - y0).abs();
+    let sx = if x0 < x1 { 1 } else { -1 };
+    let sy = if y0 < y1 { 1 } else { -1 };
+    let mut err = dx + dy;
+    loop {
+        if x0 >= 0 && y0 >= 0 && x0 < w && y0 < h {
+            img.put_pixel(x0 as u32, y0 as u32, Rgb(color));
+        }
+        if x0 == x1 && y0 == y1 {
+            break;
+        }
+        let e2 = 2 * err;
+        if e2 >= dy {
+            err += dy;
+            x0 += sx;
+        }
+        if e2 <= dx {
+            err += dx;
+            y0 += sy;
+        }
+    }
+}
+
+/// A grey image from a matte (values in [0, 1]).
+pub fn matte_image(data: &[f32], width: u32, height: u32) -> RgbImage {
+    RgbImage::from_fn(width, height, |x, y| {
+        let v = (data[(y * width + x) as usize].clamp(0.0, 1.0) * 255.0) as u8;
+        Rgb([v, v, v])
+    })
+}
+
+/// Stack pictures vertically with a small gap.
+pub fn column(images: &[RgbImage]) -> RgbImage {
+    let gap = 4;
+    let h: u32 = images.iter().map(|i| i.height()).sum::<u32>()
+        + gap * images.len().saturating_sub(1) as u32;
+    let w = images.iter().map(|i| i.width()).max().unwrap_or(1);
+    let mut out = RgbImage::from_pixel(w, h.max(1), Rgb([255, 255, 255]));
+    let mut y0 = 0;
+    for im in images {
+        image::imageops::replace(&mut out, im, 0, y0 as i64);
+        y0 += im.height() + gap;
+    }
+    out
+}

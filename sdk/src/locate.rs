@@ -32,7 +32,7 @@ pub struct LocateOptions {
 impl Default for LocateOptions {
     fn default() -> Self {
         LocateOptions {
-            voxel: 0.08,
+            voxel: 0.1,
             max_res: 128,
             threshold: 0.5,
             min_volume: 0.03,

@@ -13,10 +13,65 @@ pub enum PixelFormat {
     F32,
 }
 
+/// A matte's pixel buffer, for loops that specialise on the storage type.
 #[derive(Clone, Copy, Debug)]
-enum Data<'a> {
+pub(crate) enum Data<'a> {
     U8(&'a [u8]),
     F32(&'a [f32]),
+}
+
+/// A stored pixel type.
+pub(crate) trait Pixel: Copy {
+    /// The stored value as f32 (not yet scaled to [0, 1]).
+    fn value(self) -> f32;
+}
+
+impl Pixel for u8 {
+    #[inline(always)]
+    fn value(self) -> f32 {
+        self as f32
+    }
+}
+
+impl Pixel for f32 {
+    #[inline(always)]
+    fn value(self) -> f32 {
+        self
+    }
+}
+
+/// Bilinear interpolation of stored values at (x, y), clamped to the image. The caller
+/// scales the result (1/255 for u8).
+#[inline(always)]
+pub(crate) fn bilinear<T: Pixel>(
+    p: &[T],
+    stride: usize,
+    width: u32,
+    height: u32,
+    x: f32,
+    y: f32,
+) -> f32 {
+    let max_x = (width - 1) as f32;
+    let max_y = (height - 1) as f32;
+    let x = x.clamp(0.0, max_x);
+    let y = y.clamp(0.0, max_y);
+    let x0 = x as usize; // floor, x >= 0
+    let y0 = y as usize;
+    let fx = x - x0 as f32;
+    let fy = y - y0 as f32;
+    let x1 = (x0 + 1).min(width as usize - 1);
+    let y1 = (y0 + 1).min(height as usize - 1);
+    let r0 = y0 * stride;
+    let r1 = y1 * stride;
+    let (a, b, c, d) = (
+        p[r0 + x0].value(),
+        p[r0 + x1].value(),
+        p[r1 + x0].value(),
+        p[r1 + x1].value(),
+    );
+    let top = a + (b - a) * fx;
+    let bot = c + (d - c) * fx;
+    top + (bot - top) * fy
 }
 
 /// A borrowed matte. `stride` is the distance between rows in pixels (elements), at
@@ -134,34 +189,15 @@ impl<'a> MatteView<'a> {
     /// are clamped to the image, so the caller decides what "outside" means.
     #[inline]
     pub fn sample(&self, x: f32, y: f32) -> f32 {
-        let max_x = (self.width - 1) as f32;
-        let max_y = (self.height - 1) as f32;
-        let x = x.clamp(0.0, max_x);
-        let y = y.clamp(0.0, max_y);
-        let x0 = x as usize; // floor, x >= 0
-        let y0 = y as usize;
-        let fx = x - x0 as f32;
-        let fy = y - y0 as f32;
-        let x1 = (x0 + 1).min(self.width as usize - 1);
-        let y1 = (y0 + 1).min(self.height as usize - 1);
-        let r0 = y0 * self.stride;
-        let r1 = y1 * self.stride;
-        let (a, b, c, d) = match self.data {
-            Data::U8(p) => (
-                p[r0 + x0] as f32,
-                p[r0 + x1] as f32,
-                p[r1 + x0] as f32,
-                p[r1 + x1] as f32,
-            ),
-            Data::F32(p) => (p[r0 + x0], p[r0 + x1], p[r1 + x0], p[r1 + x1]),
-        };
-        let top = a + (b - a) * fx;
-        let bot = c + (d - c) * fx;
-        let v = top + (bot - top) * fy;
         match self.data {
-            Data::U8(_) => v * (1.0 / 255.0),
-            Data::F32(_) => v,
+            Data::U8(p) => bilinear(p, self.stride, self.width, self.height, x, y) * (1.0 / 255.0),
+            Data::F32(p) => bilinear(p, self.stride, self.width, self.height, x, y),
         }
+    }
+
+    /// The pixel buffer.
+    pub(crate) fn data(&self) -> Data<'a> {
+        self.data
     }
 }
 

@@ -13,6 +13,9 @@
 //! the voxel is behind) gives no evidence: it abstains instead of carving. A voxel seen
 //! by fewer than [`PvhOptions::min_views`] cameras is empty.
 //!
+//! **Empty voxels.** Occupancies below [`EMPTY_BELOW`] are set to 0 as they are
+//! computed, which also stops further sampling of that voxel.
+//!
 //! **Robust combination.** Real rigs have bad views: a mis-calibrated camera, a matte
 //! ruined by an exposure change. [`Combine::Robust`] drops, per voxel, the `tolerate`
 //! lowest per-view probabilities before taking the product, so up to `tolerate` cameras
@@ -26,7 +29,7 @@ use rayon::prelude::*;
 use crate::camera::Camera;
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Volume, MAX_RES};
-use crate::matte::{MatteView, PixelFormat};
+use crate::matte::{bilinear, Data, MatteView, Pixel};
 use crate::rig::Rig;
 
 /// Most disagreeing views [`Combine::Robust`] may tolerate.
@@ -130,6 +133,57 @@ impl Proj {
         } else {
             None
         }
+    }
+}
+
+impl Proj {
+    /// Sample `matte` at every still-occupied voxel of a row that this camera sees, and
+    /// hand `(index, &mut occupancy, value)` to `f`. Returns true when an f32 matte gave
+    /// a value outside [0, 1] (those samples are skipped). The storage type is matched
+    /// once per row, not per sample.
+    #[inline(always)]
+    fn pass(
+        &self,
+        rc: &RowCam,
+        matte: &MatteView<'_>,
+        out: &mut [f32],
+        f: &mut impl FnMut(usize, &mut f32, f32),
+    ) -> bool {
+        match matte.data() {
+            Data::U8(p) => self.pass_typed(rc, p, matte, 1.0 / 255.0, false, out, f),
+            Data::F32(p) => self.pass_typed(rc, p, matte, 1.0, true, out, f),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn pass_typed<T: Pixel>(
+        &self,
+        rc: &RowCam,
+        p: &[T],
+        matte: &MatteView<'_>,
+        scale: f32,
+        check: bool,
+        out: &mut [f32],
+        f: &mut impl FnMut(usize, &mut f32, f32),
+    ) -> bool {
+        let (w, h, stride) = (matte.width(), matte.height(), matte.stride());
+        let mut bad = false;
+        for (i, o) in out.iter_mut().enumerate() {
+            if *o == 0.0 {
+                continue;
+            }
+            let Some((u, v)) = self.pixel(rc.at(i)) else {
+                continue;
+            };
+            let s = bilinear(p, stride, w, h, u, v) * scale;
+            if check && !(0.0..=1.0).contains(&s) {
+                bad = true;
+                continue;
+            }
+            f(i, o, s);
+        }
+        bad
     }
 }
 
@@ -295,22 +349,12 @@ impl PvhBuilder {
             Combine::Product => {
                 for (ci, (cam, matte)) in self.cameras.iter().zip(mattes).enumerate() {
                     let rc = row_cam(cam, &start, &ax);
-                    let pr = &self.proj[ci];
-                    let check = matte.format() == PixelFormat::F32;
-                    for i in 0..n {
-                        if out[i] == 0.0 {
-                            continue;
-                        }
-                        let Some((u, v)) = pr.pixel(rc.at(i)) else {
-                            continue;
-                        };
-                        let s = matte.sample(u, v);
-                        if check && !(0.0..=1.0).contains(&s) {
-                            bad.get_or_insert(ci);
-                            continue;
-                        }
-                        out[i] *= s;
+                    let mut f = |i: usize, o: &mut f32, s: f32| {
+                        *o = flush(*o * s);
                         views[i] += 1;
+                    };
+                    if self.proj[ci].pass(&rc, matte, out, &mut f) {
+                        bad.get_or_insert(ci);
                     }
                 }
                 let min = self.opts.min_views as u16;
@@ -328,20 +372,7 @@ impl PvhBuilder {
                 nlow.fill(0);
                 for (ci, (cam, matte)) in self.cameras.iter().zip(mattes).enumerate() {
                     let rc = row_cam(cam, &start, &ax);
-                    let pr = &self.proj[ci];
-                    let check = matte.format() == PixelFormat::F32;
-                    for i in 0..n {
-                        if out[i] == 0.0 {
-                            continue;
-                        }
-                        let Some((u, v)) = pr.pixel(rc.at(i)) else {
-                            continue;
-                        };
-                        let s = matte.sample(u, v);
-                        if check && !(0.0..=1.0).contains(&s) {
-                            bad.get_or_insert(ci);
-                            continue;
-                        }
+                    let mut f = |i: usize, o: &mut f32, s: f32| {
                         views[i] += 1;
                         let l = &mut lows[i];
                         let m = nlow[i] as usize;
@@ -349,11 +380,14 @@ impl PvhBuilder {
                             insert_sorted(&mut l[..m + 1], s);
                             nlow[i] += 1;
                         } else if tolerate > 0 && s < l[tolerate - 1] {
-                            out[i] *= l[tolerate - 1];
+                            *o = flush(*o * l[tolerate - 1]);
                             insert_sorted(&mut l[..tolerate], s);
                         } else {
-                            out[i] *= s;
+                            *o = flush(*o * s);
                         }
+                    };
+                    if self.proj[ci].pass(&rc, matte, out, &mut f) {
+                        bad.get_or_insert(ci);
                     }
                 }
                 let min = self.opts.min_views;
@@ -390,6 +424,20 @@ impl RowScratch {
             lows: [[0.0; MAX_TOLERATE]; MAX_RES],
             nlow: [0; MAX_RES],
         }
+    }
+}
+
+/// Occupancies below this are empty. Real mattes are never exactly 0 off the body
+/// (segmentation noise, compression), so without a floor every voxel would be sampled in
+/// every view; with it, a voxel stops being sampled once two views make it negligible.
+pub const EMPTY_BELOW: f32 = 1.0 / 1024.0;
+
+#[inline(always)]
+fn flush(v: f32) -> f32 {
+    if v < EMPTY_BELOW {
+        0.0
+    } else {
+        v
     }
 }
 

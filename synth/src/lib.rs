@@ -29,9 +29,16 @@
 
 pub mod body;
 pub mod bvh;
+pub mod dataset;
+pub mod faults;
+pub mod library;
 pub mod retarget;
 pub mod rigs;
+pub mod rng;
+pub mod sample;
+pub mod shard;
 pub mod silhouette;
+pub mod subject;
 
 use std::path::PathBuf;
 

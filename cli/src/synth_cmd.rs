@@ -1,0 +1,204 @@
+//! `pvhpose synth`: make a training or evaluation data set, or a preview of one.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use nalgebra::Point3;
+use ndarray::ArrayView3;
+use pvhpose::skeleton::BONES;
+use pvhpose_synth::dataset::{self, DatasetOptions};
+use pvhpose_synth::faults::FaultProfile;
+use pvhpose_synth::library::Split;
+use pvhpose_synth::rigs;
+use pvhpose_synth::sample::{Generator, SampleConfig};
+
+use crate::{render, CliResult};
+
+#[derive(Args)]
+pub struct SynthArgs {
+    /// Rig preset: ring8, h36m4, arc6 or panoptic.
+    #[arg(long, default_value = "ring8")]
+    rig: String,
+    /// Split: train, validation, test-seen or test-unseen.
+    #[arg(long, default_value = "train")]
+    split: Split,
+    /// Number of samples.
+    #[arg(long, default_value_t = 1000)]
+    frames: usize,
+    /// Seed: the same seed gives byte-identical shards.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Motion-capture folder (the layout of shared/data/mocap).
+    #[arg(long, default_value = "../shared/data/mocap")]
+    mocap: PathBuf,
+    /// Segmentation faults: none, realistic or harsh.
+    #[arg(long, default_value = "realistic")]
+    faults: String,
+    /// Truth resolutions, comma-separated (64, 128).
+    #[arg(long, default_value = "64", value_delimiter = ',')]
+    truth: Vec<usize>,
+    /// Samples per shard.
+    #[arg(long, default_value_t = 256)]
+    shard_size: usize,
+    /// Fraction of the rig's resolution the mattes are rendered at.
+    #[arg(long, default_value_t = 0.25)]
+    matte_scale: f64,
+    /// Worker threads.
+    #[arg(long, default_value_t = 2)]
+    threads: usize,
+    /// How the PVH combines views: `product`, or `robust:K`.
+    #[arg(long, default_value = "robust:1", value_parser = crate::pvh_cmd::parse_combine)]
+    combine: pvhpose::Combine,
+    /// Write only a PNG contact sheet of the first few samples (preview.png in --out).
+    #[arg(long)]
+    preview: bool,
+}
+
+pub fn run(a: SynthArgs) -> CliResult {
+    let faults = FaultProfile::by_name(&a.faults).ok_or_else(|| {
+        format!(
+            "unknown fault profile `{}`; expected none, realistic or harsh",
+            a.faults
+        )
+    })?;
+    if !a.mocap.is_dir() {
+        return Err(format!(
+            "no motion-capture folder at {}; give --mocap DIR (the repository bundles a few clips in tests/data/mocap)",
+            a.mocap.display()
+        )
+        .into());
+    }
+    let config = SampleConfig {
+        matte_scale: a.matte_scale,
+        truth_res: a.truth.clone(),
+        faults,
+        combine: a.combine,
+        ..Default::default()
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(a.threads.max(1))
+        .build()
+        .map_err(|e| e.to_string())?;
+    pool.install(|| {
+        if a.preview {
+            preview(&a, config)
+        } else {
+            make(&a, config)
+        }
+    })
+}
+
+fn make(a: &SynthArgs, config: SampleConfig) -> CliResult {
+    let opts = DatasetOptions {
+        mocap: a.mocap.clone(),
+        rig: a.rig.clone(),
+        split: a.split,
+        frames: a.frames,
+        seed: a.seed,
+        out: a.out.clone(),
+        shard_size: a.shard_size,
+        config,
+    };
+    let bar = ProgressBar::new(a.frames as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} samples {per_sec} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let t0 = Instant::now();
+    let summary = dataset::generate(&opts, &|done, _| bar.set_position(done as u64))?;
+    bar.finish_and_clear();
+    let secs = t0.elapsed().as_secs_f64();
+    println!(
+        "{} {} samples on {} in {} shards in {:.1} s ({:.1} samples/s on {} threads); {} not located; wrote {}",
+        summary.samples,
+        a.split.name(),
+        a.rig,
+        summary.shards.len(),
+        secs,
+        summary.samples as f64 / secs,
+        a.threads,
+        summary.not_located,
+        a.out.join("manifest.json").display()
+    );
+    Ok(())
+}
+
+/// A row per sample: every camera's matte with the skeleton drawn on it, then the input
+/// PVH and the truth volume rendered from the same viewpoint.
+fn preview(a: &SynthArgs, config: SampleConfig) -> CliResult {
+    let rig = rigs::preset(&a.rig)?;
+    let clips = dataset::load_clips(&a.mocap, a.split)?;
+    let gen = Generator::new(&rig, clips, a.split, a.seed, config)?;
+    let samples = dataset::make_range(&gen, 0..4, true)?;
+    let mut rows = Vec::new();
+    for s in &samples {
+        let mut tiles = Vec::new();
+        let mattes = s.mattes.as_deref().unwrap_or(&[]);
+        for (cam, m) in gen.rig().cameras().iter().zip(mattes) {
+            let mut img = render::matte_image(m, cam.width(), cam.height());
+            let px: Vec<[f32; 2]> = s
+                .joints_world
+                .iter()
+                .map(|p| {
+                    cam.project(&Point3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+                        .map(|q| [q.x as f32, q.y as f32])
+                        .unwrap_or([f32::NAN; 2])
+                })
+                .collect();
+            for (p, c) in BONES {
+                let colour = if pvhpose::skeleton::JOINTS[c].starts_with("l_") {
+                    [255, 80, 60]
+                } else if pvhpose::skeleton::JOINTS[c].starts_with("r_") {
+                    [60, 140, 255]
+                } else {
+                    [60, 220, 90]
+                };
+                render::line(&mut img, px[p], px[c], colour);
+            }
+            tiles.push(image::imageops::resize(
+                &img,
+                240,
+                240 * cam.height() / cam.width(),
+                image::imageops::FilterType::Triangle,
+            ));
+        }
+        let n = gen.config().input_res;
+        if let Ok(v) = ArrayView3::from_shape((n, n, n), &s.input[..]) {
+            tiles.push(render::surface(
+                &v,
+                0.5,
+                render::View::default(),
+                200,
+                [0.6, 0.75, 0.9],
+            ));
+        }
+        if let (Some(t), Some(&m)) = (s.truth.first(), gen.config().truth_res.first()) {
+            if let Ok(v) = ArrayView3::from_shape((m, m, m), &t[..]) {
+                tiles.push(render::surface(
+                    &v,
+                    0.5,
+                    render::View::default(),
+                    200,
+                    [0.85, 0.75, 0.6],
+                ));
+            }
+        }
+        rows.push(render::row(&tiles));
+    }
+    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    let path = a.out.join("preview.png");
+    render::column(&rows)
+        .save(&path)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    println!(
+        "wrote {} ({} samples: mattes with skeletons, input PVH, truth)",
+        path.display(),
+        samples.len()
+    );
+    Ok(())
+}

@@ -1,0 +1,173 @@
+//! A whole data set for one split: clips loaded, samples made in parallel, shards
+//! written, and the manifest that records how (seed, rig, sources, licences).
+
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+
+use crate::library::{self, Split};
+use crate::rigs;
+use crate::sample::{Generator, PreparedClip, Sample, SampleConfig};
+use crate::{Error, Result};
+
+/// What to make.
+#[derive(Clone, Debug)]
+pub struct DatasetOptions {
+    /// The mocap folder (e.g. `shared/data/mocap`).
+    pub mocap: PathBuf,
+    /// Rig preset name ([`rigs::PRESETS`]).
+    pub rig: String,
+    /// Split.
+    pub split: Split,
+    /// Number of samples.
+    pub frames: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Output folder (created; existing shards of the same names are replaced).
+    pub out: PathBuf,
+    /// Samples per shard.
+    pub shard_size: usize,
+    /// Sample settings.
+    pub config: SampleConfig,
+}
+
+/// What was made.
+#[derive(Clone, Debug)]
+pub struct Summary {
+    /// Shard folders written.
+    pub shards: Vec<PathBuf>,
+    /// Samples written.
+    pub samples: usize,
+    /// Samples whose person the SDK's finder did not find.
+    pub not_located: usize,
+}
+
+/// Load the split's clips from the library.
+pub fn load_clips(mocap: &Path, split: Split) -> Result<Vec<PreparedClip>> {
+    let clips: Vec<_> = library::catalogue(mocap)?
+        .into_iter()
+        .filter(|c| c.split == split)
+        .collect();
+    clips
+        .into_par_iter()
+        .map(|c| {
+            let m = library::load(mocap, &c)?;
+            PreparedClip::new(c, &m)
+        })
+        .collect()
+}
+
+/// Check that `dir` can be written, before any work is done.
+fn check_writable(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let probe = dir.join(".pvhpose-write-test");
+    std::fs::write(&probe, b"ok").map_err(|e| Error::io(dir, e))?;
+    std::fs::remove_file(&probe).map_err(|e| Error::io(&probe, e))
+}
+
+/// Make samples `range` with `gen` on rayon's pool, in order.
+pub fn make_range(
+    gen: &Generator,
+    range: std::ops::Range<u64>,
+    keep_mattes: bool,
+) -> Result<Vec<Sample>> {
+    range
+        .into_par_iter()
+        .map_init(|| gen.scratch(), |s, i| gen.make(i, s, keep_mattes))
+        .collect()
+}
+
+/// Make the data set. `progress(done, total)` is called after each shard.
+pub fn generate(
+    opts: &DatasetOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Summary> {
+    if opts.frames == 0 || opts.shard_size == 0 {
+        return Err(Error::arg(
+            "frames",
+            format!(
+                "{} samples in shards of {}; expected both at least 1",
+                opts.frames, opts.shard_size
+            ),
+        ));
+    }
+    let rig = rigs::preset(&opts.rig)?;
+    check_writable(&opts.out)?;
+    let clips = load_clips(&opts.mocap, opts.split)?;
+    let gen = Generator::new(&rig, clips, opts.split, opts.seed, opts.config.clone())?;
+    let mut shards = Vec::new();
+    let mut not_located = 0;
+    let total = opts.frames;
+    let mut done = 0;
+    for (si, start) in (0..total).step_by(opts.shard_size).enumerate() {
+        let end = (start + opts.shard_size).min(total);
+        let samples = make_range(&gen, start as u64..end as u64, false)?;
+        not_located += samples.iter().filter(|s| !s.located).count();
+        shards.push(crate::shard::write_shard(
+            &opts.out,
+            si,
+            &samples,
+            &opts.config.truth_res,
+        )?);
+        done = end;
+        progress(done, total);
+    }
+    write_manifest(opts, &rig, &gen, &shards, done, not_located)?;
+    Ok(Summary {
+        shards,
+        samples: done,
+        not_located,
+    })
+}
+
+fn write_manifest(
+    opts: &DatasetOptions,
+    rig: &pvhpose::Rig,
+    gen: &Generator,
+    shards: &[PathBuf],
+    samples: usize,
+    not_located: usize,
+) -> Result<()> {
+    let mut licences: Vec<&str> = gen
+        .clips()
+        .iter()
+        .map(|c| c.clip.licence.as_str())
+        .collect();
+    licences.sort_unstable();
+    licences.dedup();
+    let rig_json: serde_json::Value =
+        serde_json::from_str(&pvhpose::calib::json::to_string(rig)).unwrap_or_default();
+    let cfg = &opts.config;
+    let manifest = serde_json::json!({
+        "format": "pvhpose-synth",
+        "version": 1,
+        "generator": format!("pvhpose-synth {}", env!("CARGO_PKG_VERSION")),
+        "split": opts.split.name(),
+        "seed": opts.seed,
+        "samples": samples,
+        "not_located": not_located,
+        "shard_size": opts.shard_size,
+        "shards": shards.iter().filter_map(|p| p.file_name().map(|f| f.to_string_lossy().to_string())).collect::<Vec<_>>(),
+        "rig": { "preset": opts.rig, "calibration": rig_json, "rendered_at_scale": cfg.matte_scale },
+        "input_res": cfg.input_res,
+        "truth_res": cfg.truth_res,
+        "edge_m": cfg.edge,
+        "box": "centred on the SDK's subject finder's centroid (pvhpose::locate) plus uniform jitter",
+        "jitter_m": cfg.jitter,
+        "placement_radius_m": cfg.placement_radius,
+        "combine": format!("{:?}", cfg.combine),
+        "faults": format!("{:?}", cfg.faults),
+        "fault_bits": crate::faults::AppliedFaults::ALL.iter().map(|(b, n)| (n.to_string(), *b)).collect::<std::collections::BTreeMap<_, _>>(),
+        "joints": pvhpose::skeleton::JOINTS,
+        "joints_frame": "box frame: metres, origin at the box centre, axes = grid axes (z up)",
+        "clips": gen.clips().iter().map(|c| &c.clip).collect::<Vec<_>>(),
+        "subjects": gen.subjects(),
+        "licences": licences,
+        "licence_note": "Samples made from Bandai-Namco motion inherit CC BY-NC 4.0 (non-commercial), and so do models trained on them.",
+    });
+    let path = opts.out.join("manifest.json");
+    let tmp = opts.out.join("manifest.json.partial");
+    let text = serde_json::to_string_pretty(&manifest).unwrap_or_default() + "\n";
+    std::fs::write(&tmp, text).map_err(|e| Error::io(&tmp, e))?;
+    std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))
+}

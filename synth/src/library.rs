@@ -1,0 +1,386 @@
+//! The motion library: every clip under a mocap folder, what it is (dataset, actor,
+//! action, style, take), its licence, and which split it belongs to.
+//!
+//! # Splits
+//!
+//! Held-out data must be unseen in the way the paper's TotalCapture protocol means:
+//! unseen takes of seen people (`test-seen`) and unseen people doing unseen things
+//! (`test-unseen`). The Bandai-Namco sets name no actor and share one retargeted
+//! skeleton, so for them "unseen" means unseen *styles*; body shapes come from the
+//! synthetic subjects ([`crate::subject`]), which are split too.
+//!
+//! | dataset | train | validation | test-seen | test-unseen |
+//! |---|---|---|---|---|
+//! | Bandai-Namco 1 | take 1 | take 1 of `guide` | take 2 | styles `tired`, `musical` |
+//! | Bandai-Namco 2 | take 1 | take 2 of odd-numbered actions | take 2 of even-numbered actions | style `elderly` |
+//! | CMU | 01_01, 05_20, 60_01, 131_01, 131_02, pirouette | - | 60_05, 131_03 | actors 61 and 94 |
+//! | DeepMimic | the rest | `jog` | - | `dance_b`, `spinkick`, `zombie_walk` |
+//!
+//! Actions are numbered in alphabetical order from 0 within each dataset.
+
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::retarget::{self, Motion26};
+use crate::{Error, Result};
+
+/// A data split.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Split {
+    /// For training.
+    Train,
+    /// For choosing when to stop training.
+    Validation,
+    /// Seen subjects and actors, unseen takes.
+    TestSeen,
+    /// Unseen actors (or styles), body shapes and clips.
+    TestUnseen,
+}
+
+impl Split {
+    /// Every split.
+    pub const ALL: [Split; 4] = [
+        Split::Train,
+        Split::Validation,
+        Split::TestSeen,
+        Split::TestUnseen,
+    ];
+
+    /// Its name: `train`, `validation`, `test-seen`, `test-unseen`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Split::Train => "train",
+            Split::Validation => "validation",
+            Split::TestSeen => "test-seen",
+            Split::TestUnseen => "test-unseen",
+        }
+    }
+
+    /// A stable number for seeding.
+    pub fn id(self) -> u64 {
+        match self {
+            Split::Train => 1,
+            Split::Validation => 2,
+            Split::TestSeen => 3,
+            Split::TestUnseen => 4,
+        }
+    }
+}
+
+impl std::str::FromStr for Split {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Split> {
+        Split::ALL
+            .into_iter()
+            .find(|x| x.name() == s)
+            .ok_or_else(|| {
+                Error::arg(
+                    "split",
+                    format!("`{s}`; expected train, validation, test-seen or test-unseen"),
+                )
+            })
+    }
+}
+
+/// One clip of the library.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Clip {
+    /// Path relative to the library root.
+    pub path: PathBuf,
+    /// `bandai1`, `bandai2`, `cmu` or `deepmimic`.
+    pub dataset: String,
+    /// Who performed it, as far as the dataset says (`bandai`, `cmu05`, `deepmimic`...).
+    pub actor: String,
+    /// What is done (`walk`, `dance`, `backflip`...).
+    pub action: String,
+    /// How (`normal`, `tired`...; `-` where the dataset has no styles).
+    pub style: String,
+    /// Take number, from 1.
+    pub take: u32,
+    /// The licence of the motion.
+    pub licence: String,
+    /// Its split.
+    pub split: Split,
+}
+
+const BANDAI_LICENCE: &str = "CC BY-NC 4.0 (Bandai Namco Research Motion Dataset)";
+const CMU_LICENCE: &str = "CMU Graphics Lab Motion Capture Database: free for research and commercial use, with acknowledgement";
+const DEEPMIMIC_LICENCE: &str = "MIT (DeepMimic)";
+
+/// Read a clip's identity from its file name, `None` for files that are not motion.
+fn identify(rel: &Path) -> Option<Clip> {
+    let name = rel.file_name()?.to_str()?;
+    let stem = name.rsplit_once('.')?.0;
+    let ext = name.rsplit_once('.')?.1;
+    // Repository copies are trimmed and carry a `_60f` suffix and a dataset prefix.
+    let stem = stem.strip_suffix("_60f").unwrap_or(stem);
+    let clip =
+        |dataset: &str, actor: String, action: &str, style: &str, take: u32, licence: &str| Clip {
+            path: rel.to_path_buf(),
+            dataset: dataset.into(),
+            actor,
+            action: action.into(),
+            style: style.into(),
+            take,
+            licence: licence.into(),
+            split: Split::Train,
+        };
+    if ext == "bvh" {
+        for (prefix, dataset) in [
+            ("dataset-1_", "bandai1"),
+            ("bandai1_", "bandai1"),
+            ("dataset-2_", "bandai2"),
+            ("bandai2_", "bandai2"),
+        ] {
+            if let Some(rest) = stem.strip_prefix(prefix) {
+                let parts: Vec<&str> = rest.split('_').collect();
+                if parts.len() != 3 {
+                    return None;
+                }
+                let take = parts[2].parse().ok()?;
+                return Some(clip(
+                    dataset,
+                    "bandai".into(),
+                    parts[0],
+                    parts[1],
+                    take,
+                    BANDAI_LICENCE,
+                ));
+            }
+        }
+        if stem == "handcheck" {
+            return None;
+        }
+        // CMU: `SS_TT` (subject, trial), possibly with a prefix or a suffix.
+        let parts: Vec<&str> = stem.split('_').collect();
+        if let Some(w) = parts.windows(2).find(|w| {
+            (1..=3).contains(&w[0].len())
+                && w[1].len() == 2
+                && w[0].parse::<u32>().is_ok()
+                && w[1].parse::<u32>().is_ok()
+        }) {
+            let take = w[1].parse().ok()?;
+            return Some(clip(
+                "cmu",
+                format!("cmu{}", w[0]),
+                &format!("{}_{}", w[0], w[1]),
+                "-",
+                take,
+                CMU_LICENCE,
+            ));
+        }
+        if stem.contains("pirouette") {
+            return Some(clip(
+                "cmu",
+                "cmu-pirouette".into(),
+                "pirouette",
+                "-",
+                1,
+                CMU_LICENCE,
+            ));
+        }
+        return None;
+    }
+    if ext == "txt" {
+        let action = stem
+            .strip_prefix("deepmimic_")
+            .unwrap_or(stem)
+            .strip_prefix("humanoid3d_")?;
+        if action == "character" {
+            return None;
+        }
+        return Some(clip(
+            "deepmimic",
+            "deepmimic".into(),
+            action,
+            "-",
+            1,
+            DEEPMIMIC_LICENCE,
+        ));
+    }
+    None
+}
+
+/// Assign splits by the rules in the module docs.
+fn assign(clips: &mut [Clip]) {
+    let mut actions: std::collections::BTreeMap<String, Vec<String>> = Default::default();
+    for c in clips.iter() {
+        actions
+            .entry(c.dataset.clone())
+            .or_default()
+            .push(c.action.clone());
+    }
+    for v in actions.values_mut() {
+        v.sort();
+        v.dedup();
+    }
+    for c in clips.iter_mut() {
+        let action_no = actions[&c.dataset]
+            .iter()
+            .position(|a| *a == c.action)
+            .unwrap_or(0);
+        c.split = match c.dataset.as_str() {
+            "bandai1" => match () {
+                _ if c.style == "tired" || c.style == "musical" => Split::TestUnseen,
+                _ if c.take >= 2 => Split::TestSeen,
+                _ if c.action == "guide" => Split::Validation,
+                _ => Split::Train,
+            },
+            "bandai2" => match () {
+                _ if c.style == "elderly" => Split::TestUnseen,
+                _ if c.take >= 2 && action_no % 2 == 1 => Split::Validation,
+                _ if c.take >= 2 => Split::TestSeen,
+                _ => Split::Train,
+            },
+            "cmu" => match c.actor.as_str() {
+                "cmu61" | "cmu94" => Split::TestUnseen,
+                _ if c.action == "60_05" || c.action == "131_03" => Split::TestSeen,
+                _ => Split::Train,
+            },
+            _ => match c.action.as_str() {
+                "dance_b" | "spinkick" | "zombie_walk" => Split::TestUnseen,
+                "jog" => Split::Validation,
+                _ => Split::Train,
+            },
+        };
+    }
+}
+
+/// Every clip under `root` (searched recursively), sorted by path, with splits.
+pub fn catalogue(root: &Path) -> Result<Vec<Clip>> {
+    let mut files = Vec::new();
+    let mut stack = vec![root.to_path_buf()];
+    while let Some(dir) = stack.pop() {
+        let entries = std::fs::read_dir(&dir).map_err(|e| Error::io(&dir, e))?;
+        for e in entries {
+            let e = e.map_err(|e| Error::io(&dir, e))?;
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if let Ok(rel) = p.strip_prefix(root) {
+                files.push(rel.to_path_buf());
+            }
+        }
+    }
+    files.sort();
+    let mut clips: Vec<Clip> = files.iter().filter_map(|f| identify(f)).collect();
+    if clips.is_empty() {
+        return Err(Error::arg(
+            "mocap",
+            format!(
+                "{} holds no motion this library knows (Bandai-Namco, CMU BVH, DeepMimic); \
+                 expected a folder like shared/data/mocap",
+                root.display()
+            ),
+        ));
+    }
+    assign(&mut clips);
+    Ok(clips)
+}
+
+/// Load a clip's motion onto the canonical skeleton. DeepMimic clips need the
+/// character file, found beside them or anywhere under `root`.
+pub fn load(root: &Path, clip: &Clip) -> Result<Motion26> {
+    let path = root.join(&clip.path);
+    if clip.dataset == "deepmimic" {
+        let dir = path.parent().unwrap_or(root);
+        let candidates = [
+            dir.join("humanoid3d_character.txt"),
+            dir.join("deepmimic_humanoid3d_character.txt"),
+            dir.join("../humanoid3d_character.txt"),
+        ];
+        let ch = candidates.iter().find(|p| p.is_file()).ok_or_else(|| {
+            Error::arg(
+                "mocap",
+                format!("no humanoid3d_character.txt beside {}", path.display()),
+            )
+        })?;
+        let ch = retarget::DeepMimicCharacter::from_path(ch)?;
+        let m = retarget::DeepMimicMotion::from_path(&path)?;
+        return retarget::retarget_deepmimic(&ch, &m);
+    }
+    retarget::load_bvh(&path, None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn id(p: &str) -> Clip {
+        identify(Path::new(p)).unwrap()
+    }
+
+    #[test]
+    fn names_are_understood() {
+        let c = id("bandai1/data/dataset-1_walk-left_sad_002.bvh");
+        assert_eq!(
+            (
+                c.dataset.as_str(),
+                c.action.as_str(),
+                c.style.as_str(),
+                c.take
+            ),
+            ("bandai1", "walk-left", "sad", 2)
+        );
+        let c = id("bandai1_walk_normal_001_60f.bvh");
+        assert_eq!(
+            (c.dataset.as_str(), c.action.as_str(), c.take),
+            ("bandai1", "walk", 1)
+        );
+        let c = id("cmu/salsa_beemsoft/61_05_scaled.bvh");
+        assert_eq!(
+            (c.actor.as_str(), c.action.as_str(), c.take),
+            ("cmu61", "61_05", 5)
+        );
+        let c = id("cmu_ci_pirouette_daz_60f.bvh");
+        assert_eq!(c.actor, "cmu-pirouette");
+        let c = id("deepmimic/motions/humanoid3d_backflip.txt");
+        assert_eq!(
+            (c.dataset.as_str(), c.action.as_str()),
+            ("deepmimic", "backflip")
+        );
+        assert!(identify(Path::new("deepmimic/humanoid3d_character.txt")).is_none());
+        assert!(identify(Path::new("bandai1/data/dataset-1_walk_normal_001.json")).is_none());
+        assert!(identify(Path::new("handcheck.bvh")).is_none());
+    }
+
+    #[test]
+    fn split_rules() {
+        let mut clips: Vec<Clip> = [
+            "dataset-1_walk_tired_001.bvh",
+            "dataset-1_walk_normal_002.bvh",
+            "dataset-1_guide_normal_001.bvh",
+            "dataset-1_walk_normal_001.bvh",
+            "cmu/94_01.bvh",
+            "cmu/131_03.bvh",
+            "cmu/131_01.bvh",
+            "humanoid3d_zombie_walk.txt",
+            "humanoid3d_jog.txt",
+            "humanoid3d_walk.txt",
+        ]
+        .iter()
+        .map(|p| id(p))
+        .collect();
+        assign(&mut clips);
+        let got: Vec<Split> = clips.iter().map(|c| c.split).collect();
+        use Split::*;
+        assert_eq!(
+            got,
+            vec![
+                TestUnseen, TestSeen, Validation, Train, TestUnseen, TestSeen, Train, TestUnseen,
+                Validation, Train
+            ]
+        );
+    }
+
+    #[test]
+    fn bad_split_name() {
+        let e = "testing".parse::<Split>().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid `split`: `testing`; expected train, validation, test-seen or test-unseen"
+        );
+    }
+}

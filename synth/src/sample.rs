@@ -1,0 +1,393 @@
+//! Making one training sample: a frame of real motion on a synthetic subject, placed
+//! and turned at random in the capture volume, filmed by every camera of the rig
+//! (anti-aliased silhouettes with segmentation faults), then processed exactly as the
+//! SDK will at inference: the person is found in a coarse PVH of the whole volume, a
+//! subject-centred box is taken around it (with jitter), and the 32^3 input PVH is
+//! built from the faulty mattes. The truth is the body's own occupancy on the same box
+//! at 64^3 (and 128^3), and the joints in the box's frame.
+
+use nalgebra::{Point3, Rotation3, Vector3};
+use pvhpose::locate::{LocateOptions, Locator, Subject as Found};
+use pvhpose::pvh::{Combine, PvhBuilder, PvhOptions};
+use pvhpose::skeleton::{Joint, Pose, NUM_JOINTS};
+use pvhpose::{Grid, MatteView, Rig};
+use rand::RngExt;
+
+use crate::body::{BodyModel, PosedBody};
+use crate::faults::{self, AppliedFaults, FaultContext, FaultProfile};
+use crate::library::{Clip, Split};
+use crate::retarget::Motion26;
+use crate::rng::rng_for;
+use crate::silhouette::RayTable;
+use crate::subject::{self, Subject};
+use crate::{Error, Result};
+
+/// How samples are made.
+#[derive(Clone, Debug)]
+pub struct SampleConfig {
+    /// Images are rendered at this fraction of the rig's resolution (the 32^3 input
+    /// needs a few pixels per voxel, not HD).
+    pub matte_scale: f64,
+    /// Box edge, metres.
+    pub edge: f64,
+    /// Input PVH resolution.
+    pub input_res: usize,
+    /// Truth resolutions (64 and/or 128).
+    pub truth_res: Vec<usize>,
+    /// Segmentation faults.
+    pub faults: FaultProfile,
+    /// Uniform jitter of the box centre on each axis, metres (the located centre moves
+    /// with the pose; training sees a little more).
+    pub jitter: f64,
+    /// Subjects are placed uniformly on a disc of this radius around the rig's centre.
+    pub placement_radius: f64,
+    /// How the PVH combines views (as the engine will). Robust with one tolerated view
+    /// by default: a single camera with a hole or a missing limb then cannot cut the
+    /// person apart (with the plain product, 3 % of realistic samples were not found).
+    pub combine: Combine,
+}
+
+impl Default for SampleConfig {
+    fn default() -> Self {
+        SampleConfig {
+            matte_scale: 0.25,
+            edge: 2.2,
+            input_res: 32,
+            truth_res: vec![64],
+            faults: FaultProfile::realistic(),
+            jitter: 0.05,
+            placement_radius: 1.0,
+            combine: Combine::Robust { tolerate: 1 },
+        }
+    }
+}
+
+/// One sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// Input PVH, `input_res^3`, `[k][j][i]`.
+    pub input: Vec<f32>,
+    /// Truth occupancies, one per configured resolution.
+    pub truth: Vec<Vec<f32>>,
+    /// Joints in the box's frame (metres, origin at the box centre, z up).
+    pub joints: Pose,
+    /// Joints in the world (metres).
+    pub joints_world: Pose,
+    /// Box centre in the world.
+    pub center: [f64; 3],
+    /// Index of the clip in the library.
+    pub clip: u32,
+    /// Frame of the clip.
+    pub frame: u32,
+    /// Subject id.
+    pub subject: u32,
+    /// Rotation about the vertical axis applied to the motion, radians.
+    pub yaw: f32,
+    /// Whether the SDK's subject finder found the person (if not, the box was centred
+    /// on the body's bounds; such samples are rare and flagged).
+    pub located: bool,
+    /// Faults applied, per camera.
+    pub faults: Vec<u16>,
+    /// The rendered (faulty) mattes, kept only when asked (previews).
+    pub mattes: Option<Vec<Vec<f32>>>,
+}
+
+/// A clip's motion, prepared: every frame centred horizontally on its pelvis and
+/// lifted so the clip's lowest toe sits 3 cm above the floor (the ball of the foot).
+#[derive(Clone, Debug)]
+pub struct PreparedClip {
+    /// Library entry.
+    pub clip: Clip,
+    /// Frames.
+    pub frames: Vec<Pose>,
+}
+
+impl PreparedClip {
+    /// Prepare a loaded motion. Fails on an empty one.
+    pub fn new(clip: Clip, motion: &Motion26) -> Result<PreparedClip> {
+        if motion.frames.is_empty() {
+            return Err(Error::arg(
+                "motion",
+                format!("{} has no frames", clip.path.display()),
+            ));
+        }
+        let toe = |p: &Pose| p[Joint::LToe as usize][2].min(p[Joint::RToe as usize][2]);
+        let floor = motion.frames.iter().map(toe).fold(f32::INFINITY, f32::min);
+        let frames = motion
+            .frames
+            .iter()
+            .map(|p| {
+                let c = p[Joint::Pelvis as usize];
+                let mut q = *p;
+                for j in q.iter_mut() {
+                    j[0] -= c[0];
+                    j[1] -= c[1];
+                    j[2] += 0.03 - floor;
+                }
+                q
+            })
+            .collect();
+        Ok(PreparedClip { clip, frames })
+    }
+}
+
+/// Makes samples for one split on one rig. Shared by the worker threads; each worker
+/// brings its own [`Scratch`].
+pub struct Generator {
+    rig: Rig,
+    rays: Vec<RayTable>,
+    clips: Vec<PreparedClip>,
+    /// Clip index for each of a split's frames (uniform over frames, so long clips
+    /// count in proportion).
+    weights: Vec<(u32, u32)>,
+    subjects: Vec<Subject>,
+    config: SampleConfig,
+    split: Split,
+    seed: u64,
+    pvh: PvhBuilder,
+    locator: Locator,
+}
+
+/// Per-worker buffers.
+pub struct Scratch {
+    locator: Locator,
+    mattes: Vec<Vec<f32>>,
+    fault_scratch: Vec<f32>,
+    found: Vec<Found>,
+}
+
+impl Generator {
+    /// A generator for `split` of the prepared clips (only those of the split are used),
+    /// filming with `rig` (at full resolution; rendering uses `config.matte_scale`).
+    pub fn new(
+        rig: &Rig,
+        clips: Vec<PreparedClip>,
+        split: Split,
+        seed: u64,
+        config: SampleConfig,
+    ) -> Result<Generator> {
+        let clips: Vec<PreparedClip> = clips
+            .into_iter()
+            .filter(|c| c.clip.split == split)
+            .collect();
+        if clips.is_empty() {
+            return Err(Error::arg(
+                "split",
+                format!("no clip of the library belongs to `{}`", split.name()),
+            ));
+        }
+        if config.truth_res.iter().any(|r| ![32, 64, 128].contains(r)) {
+            return Err(Error::arg(
+                "truth_res",
+                format!(
+                    "{:?}; expected resolutions among 32, 64, 128",
+                    config.truth_res
+                ),
+            ));
+        }
+        let rig = rig.resized(config.matte_scale)?;
+        let rays = rig.cameras().iter().map(RayTable::new).collect();
+        let mut weights = Vec::new();
+        for (ci, c) in clips.iter().enumerate() {
+            for f in 0..c.frames.len() {
+                weights.push((ci as u32, f as u32));
+            }
+        }
+        let subjects = subject::ids_for(split)
+            .into_iter()
+            .map(Subject::new)
+            .collect();
+        let pvh = PvhBuilder::new(
+            &rig,
+            PvhOptions {
+                combine: config.combine,
+                min_views: 2.min(rig.len()),
+                threads: 1,
+            },
+        )?;
+        let locator = Locator::new(
+            &rig,
+            pvh.clone(),
+            LocateOptions {
+                box_edge: config.edge,
+                ..Default::default()
+            },
+        )?;
+        Ok(Generator {
+            rig,
+            rays,
+            clips,
+            weights,
+            subjects,
+            config,
+            split,
+            seed,
+            pvh,
+            locator,
+        })
+    }
+
+    /// The rig as rendered (resized).
+    pub fn rig(&self) -> &Rig {
+        &self.rig
+    }
+
+    /// The clips in use.
+    pub fn clips(&self) -> &[PreparedClip] {
+        &self.clips
+    }
+
+    /// The subjects in use.
+    pub fn subjects(&self) -> &[Subject] {
+        &self.subjects
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &SampleConfig {
+        &self.config
+    }
+
+    /// Fresh per-worker buffers.
+    pub fn scratch(&self) -> Scratch {
+        Scratch {
+            locator: self.locator.clone(),
+            mattes: self
+                .rig
+                .cameras()
+                .iter()
+                .map(|c| vec![0.0; c.width() as usize * c.height() as usize])
+                .collect(),
+            fault_scratch: Vec::new(),
+            found: Vec::with_capacity(8),
+        }
+    }
+
+    /// Make sample `index`. Depends only on (seed, split, index).
+    pub fn make(&self, index: u64, scratch: &mut Scratch, keep_mattes: bool) -> Result<Sample> {
+        let mut rng = rng_for(self.seed, &[self.split.id(), index]);
+        let (ci, fi) = self.weights[rng.random_range(0..self.weights.len())];
+        let subject = &self.subjects[rng.random_range(0..self.subjects.len())];
+        let yaw = rng.random_range(0.0..std::f32::consts::TAU);
+        let r = self.config.placement_radius * rng.random::<f64>().sqrt();
+        let a = rng.random_range(0.0..std::f64::consts::TAU);
+        let centre = self.rig.look_at_point();
+        let offset = Vector3::new(centre.x + r * a.cos(), centre.y + r * a.sin(), 0.0);
+
+        // Pose in the world: the subject's proportions, turned by yaw, placed.
+        let src = self.clips[ci as usize].frames[fi as usize];
+        let pose = subject.apply(&src);
+        let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw as f64);
+        let mut world: Pose = [[0.0; 3]; NUM_JOINTS];
+        for (w, p) in world.iter_mut().zip(pose.iter()) {
+            let q = rot * Vector3::new(p[0] as f64, p[1] as f64, p[2] as f64) + offset;
+            *w = [q.x as f32, q.y as f32, q.z as f32];
+        }
+        let body = subject.body.pose(&world);
+
+        // Film it.
+        let extremity_joints = [
+            Joint::LHandTip,
+            Joint::RHandTip,
+            Joint::LToe,
+            Joint::RToe,
+            Joint::HeadTop,
+        ];
+        let mut applied = Vec::with_capacity(self.rig.len());
+        for (k, cam) in self.rig.cameras().iter().enumerate() {
+            let m = &mut scratch.mattes[k];
+            body.silhouette(cam, &self.rays[k], m);
+            let px = |j: Joint| {
+                let p = world[j as usize];
+                cam.project(&Point3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+                    .map(|q| [q.x as f32, q.y as f32])
+                    .unwrap_or([f32::NAN, f32::NAN])
+            };
+            let ext: Vec<[f32; 2]> = extremity_joints.iter().map(|j| px(*j)).collect();
+            let feet = [
+                px(Joint::LToe),
+                px(Joint::RToe),
+                px(Joint::LAnkle),
+                px(Joint::RAnkle),
+            ];
+            let top = px(Joint::HeadTop);
+            let bottom = px(Joint::LAnkle);
+            let height = ((top[0] - bottom[0]).powi(2) + (top[1] - bottom[1]).powi(2)).sqrt();
+            let ctx = FaultContext {
+                width: cam.width(),
+                height: cam.height(),
+                extremities: &ext,
+                feet: &feet,
+                body_height_px: if height.is_finite() { height } else { 0.0 },
+            };
+            let mut frng = rng_for(self.seed, &[self.split.id(), index, 1000 + k as u64]);
+            let f: AppliedFaults = faults::apply(
+                &self.config.faults,
+                &mut frng,
+                &ctx,
+                m,
+                &mut scratch.fault_scratch,
+            );
+            applied.push(f.bits);
+        }
+
+        // Find the person as the engine will.
+        let views: Vec<MatteView> = self
+            .rig
+            .cameras()
+            .iter()
+            .zip(&scratch.mattes)
+            .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize))
+            .collect::<pvhpose::Result<_>>()?;
+        scratch.locator.find(&views, &mut scratch.found)?;
+        let pelvis = Point3::new(world[0][0] as f64, world[0][1] as f64, world[0][2] as f64);
+        let nearest = scratch
+            .found
+            .iter()
+            .min_by(|a, b| {
+                (a.center - pelvis)
+                    .norm()
+                    .total_cmp(&(b.center - pelvis).norm())
+            })
+            .filter(|s| (s.center - pelvis).norm() < 0.6 * self.config.edge);
+        let (mut c, located) = match nearest {
+            Some(s) => (s.center, true),
+            None => (body.bounds().center(), false),
+        };
+        for ax in 0..3 {
+            c[ax] += rng.random_range(-1.0..=1.0) * self.config.jitter;
+        }
+        let grid = Grid::for_rig(&self.rig, c, self.config.edge, self.config.input_res)?;
+        let mut input = vec![0.0; grid.len()];
+        self.pvh.build_into(&grid, &views, &mut input)?;
+        let truth = self
+            .config
+            .truth_res
+            .iter()
+            .map(|&n| {
+                let g = grid.with_res(n)?;
+                let mut v = vec![0.0; g.len()];
+                body.occupancy(&g, &mut v);
+                Ok(v)
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let mut joints: Pose = [[0.0; 3]; NUM_JOINTS];
+        for (o, w) in joints.iter_mut().zip(world.iter()) {
+            let l = grid.world_to_grid(&Point3::new(w[0] as f64, w[1] as f64, w[2] as f64));
+            *o = [l.x as f32, l.y as f32, l.z as f32];
+        }
+        Ok(Sample {
+            input,
+            truth,
+            joints,
+            joints_world: world,
+            center: [c.x, c.y, c.z],
+            clip: ci,
+            frame: fi,
+            subject: subject.id,
+            yaw,
+            located,
+            faults: applied,
+            mattes: keep_mattes.then(|| scratch.mattes.clone()),
+        })
+    }
+}

@@ -1,0 +1,172 @@
+//! Writing samples as shards that Python reads with numpy alone, and the manifest.
+//!
+//! A data set folder holds `manifest.json` and `shard-NNNNN/` folders. Each shard of
+//! `S` samples holds:
+//!
+//! | file | dtype, shape | what |
+//! |---|---|---|
+//! | `input.npy` | uint8 (S, 32, 32, 32) | input PVH, occupancy x 255, `[z][y][x]` |
+//! | `truth64_offsets.npy` | int64 (S + 1,) | sample `i`'s non-zero voxels are entries `o[i]..o[i+1]` of the two files below |
+//! | `truth64_index.npy` | uint32 (nnz,) | flat `[z][y][x]` index of each non-zero truth voxel |
+//! | `truth64_value.npy` | uint8 (nnz,) | its occupancy x 255 |
+//! | `truth128_*.npy` | as above | when 128^3 truth was asked for |
+//! | `joints.npy` | float32 (S, 26, 3) | joints in the box frame, metres (origin at the box centre, z up) |
+//! | `joints_world.npy` | float32 (S, 26, 3) | joints in the world, metres |
+//! | `center.npy` | float64 (S, 3) | box centre in the world, metres |
+//! | `clip.npy`, `frame.npy`, `subject.npy` | int32 (S,) | which clip (index into the manifest's `clips`), frame, subject |
+//! | `yaw.npy` | float32 (S,) | rotation about the vertical applied to the motion, radians |
+//! | `located.npy` | uint8 (S,) | 1 if the SDK's subject finder found the person |
+//! | `faults.npy` | uint16 (S, cameras) | faults applied per camera (bits named in the manifest) |
+//!
+//! Reading a 64^3 truth volume:
+//!
+//! ```python
+//! o = np.load("truth64_offsets.npy"); ix = np.load("truth64_index.npy"); v = np.load("truth64_value.npy")
+//! vol = np.zeros(64**3, np.float32); vol[ix[o[i]:o[i+1]]] = v[o[i]:o[i+1]] / 255.0
+//! vol = vol.reshape(64, 64, 64)
+//! ```
+//!
+//! A shard is written to `shard-NNNNN.partial/` and renamed when complete, so a failed
+//! or interrupted run never leaves a half-written shard under its final name.
+
+use std::path::{Path, PathBuf};
+
+use ndarray::{Array1, Array2, Array3, Array4};
+
+use crate::sample::Sample;
+use crate::{Error, Result};
+
+fn q8(v: f32) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+fn write<T: ndarray_npy::WritableElement, D: ndarray::Dimension>(
+    dir: &Path,
+    name: &str,
+    a: &ndarray::Array<T, D>,
+) -> Result<()> {
+    let p = dir.join(name);
+    ndarray_npy::write_npy(&p, a).map_err(|e| Error::io(&p, std::io::Error::other(e.to_string())))
+}
+
+/// Write `samples` as shard `index` under `root`. Returns the shard's folder.
+pub fn write_shard(
+    root: &Path,
+    index: usize,
+    samples: &[Sample],
+    truth_res: &[usize],
+) -> Result<PathBuf> {
+    let name = format!("shard-{index:05}");
+    let fin = root.join(&name);
+    let tmp = root.join(format!("{name}.partial"));
+    if tmp.exists() {
+        std::fs::remove_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
+    }
+    std::fs::create_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
+    let result = write_contents(&tmp, samples, truth_res);
+    if let Err(e) = result {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(e);
+    }
+    if fin.exists() {
+        std::fs::remove_dir_all(&fin).map_err(|e| Error::io(&fin, e))?;
+    }
+    std::fs::rename(&tmp, &fin).map_err(|e| Error::io(&fin, e))?;
+    Ok(fin)
+}
+
+fn write_contents(dir: &Path, samples: &[Sample], truth_res: &[usize]) -> Result<()> {
+    let s = samples.len();
+    let Some(first) = samples.first() else {
+        return Err(Error::arg(
+            "samples",
+            "an empty shard; expected at least one sample",
+        ));
+    };
+    let n = (first.input.len() as f64).cbrt().round() as usize;
+    let mut input = Array4::<u8>::zeros((s, n, n, n));
+    for (i, smp) in samples.iter().enumerate() {
+        if smp.input.len() != n * n * n {
+            return Err(Error::arg(
+                "samples",
+                "samples of different input sizes in one shard",
+            ));
+        }
+        let slot = input.index_axis_mut(ndarray::Axis(0), i);
+        for (o, v) in slot.into_iter().zip(&smp.input) {
+            *o = q8(*v);
+        }
+    }
+    write(dir, "input.npy", &input)?;
+    for (t, &res) in truth_res.iter().enumerate() {
+        let mut offsets = Vec::with_capacity(s + 1);
+        let mut index = Vec::new();
+        let mut value = Vec::new();
+        offsets.push(0i64);
+        for smp in samples {
+            let vol = smp
+                .truth
+                .get(t)
+                .ok_or_else(|| Error::arg("samples", "a sample without truth"))?;
+            for (ix, v) in vol.iter().enumerate() {
+                let q = q8(*v);
+                if q > 0 {
+                    index.push(ix as u32);
+                    value.push(q);
+                }
+            }
+            offsets.push(index.len() as i64);
+        }
+        write(
+            dir,
+            &format!("truth{res}_offsets.npy"),
+            &Array1::from(offsets),
+        )?;
+        write(dir, &format!("truth{res}_index.npy"), &Array1::from(index))?;
+        write(dir, &format!("truth{res}_value.npy"), &Array1::from(value))?;
+    }
+    let joints = |f: fn(&Sample) -> &pvhpose::skeleton::Pose| {
+        Array3::from_shape_fn((s, 26, 3), |(i, j, a)| f(&samples[i])[j][a])
+    };
+    write(dir, "joints.npy", &joints(|x| &x.joints))?;
+    write(dir, "joints_world.npy", &joints(|x| &x.joints_world))?;
+    write(
+        dir,
+        "center.npy",
+        &Array2::from_shape_fn((s, 3), |(i, a)| samples[i].center[a]),
+    )?;
+    write(
+        dir,
+        "clip.npy",
+        &Array1::from_iter(samples.iter().map(|x| x.clip as i32)),
+    )?;
+    write(
+        dir,
+        "frame.npy",
+        &Array1::from_iter(samples.iter().map(|x| x.frame as i32)),
+    )?;
+    write(
+        dir,
+        "subject.npy",
+        &Array1::from_iter(samples.iter().map(|x| x.subject as i32)),
+    )?;
+    write(
+        dir,
+        "yaw.npy",
+        &Array1::from_iter(samples.iter().map(|x| x.yaw)),
+    )?;
+    write(
+        dir,
+        "located.npy",
+        &Array1::from_iter(samples.iter().map(|x| x.located as u8)),
+    )?;
+    let cams = first.faults.len();
+    write(
+        dir,
+        "faults.npy",
+        &Array2::from_shape_fn((s, cams), |(i, c)| {
+            samples[i].faults.get(c).copied().unwrap_or(0)
+        }),
+    )?;
+    Ok(())
+}

@@ -1,0 +1,161 @@
+//! Synthetic subjects: each is one fixed body (type and shape) and one set of bone
+//! proportions, so that "seen" and "unseen" subjects mean something in evaluation even
+//! though many motion sources share one skeleton.
+//!
+//! Subjects are made from their id alone (not from the run's seed): subject 3 is the
+//! same person in every split and every run. Ids 0..[`SEEN_SUBJECTS`] appear in train,
+//! validation and test-seen; ids from [`UNSEEN_BASE`] only in test-unseen.
+
+use pvhpose::skeleton::{Joint, Pose, PARENTS};
+use rand::RngExt;
+
+use crate::body::CapsuleBody;
+use crate::library::Split;
+use crate::rng::rng_for;
+
+/// Number of subjects seen in training.
+pub const SEEN_SUBJECTS: u32 = 12;
+/// Number of held-out subjects.
+pub const UNSEEN_SUBJECTS: u32 = 4;
+/// First held-out subject id.
+pub const UNSEEN_BASE: u32 = 1000;
+/// Seed of the subject generator (fixed: subjects do not depend on a run's seed).
+const SUBJECT_SEED: u64 = 0x5EED_B0D1;
+
+/// One synthetic person.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Subject {
+    /// Stable id.
+    pub id: u32,
+    /// Overall scale of bone lengths (0.88 to 1.12: about 1.45 to 1.95 m tall for a
+    /// 1.7 m source skeleton).
+    pub stature: f64,
+    /// Extra scale of the limbs relative to the trunk (0.94 to 1.06).
+    pub limb_ratio: f64,
+    /// Shoulder width factor (0.9 to 1.15).
+    pub shoulders: f64,
+    /// The body's girth (capsule radii).
+    #[serde(skip)]
+    pub body: CapsuleBody,
+    /// `girth`, `trunk`, `limbs` of the body, for the manifest.
+    pub shape: [f64; 3],
+}
+
+impl Subject {
+    /// Subject `id`, deterministic.
+    pub fn new(id: u32) -> Subject {
+        let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
+        let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
+        let stature = u(0.88, 1.12);
+        let limb_ratio = u(0.94, 1.06);
+        let shoulders = u(0.9, 1.15);
+        let body = CapsuleBody {
+            girth: u(0.85, 1.25),
+            trunk: u(0.9, 1.3),
+            limbs: u(0.85, 1.2),
+        };
+        Subject {
+            id,
+            stature,
+            limb_ratio,
+            shoulders,
+            shape: [body.girth, body.trunk, body.limbs],
+            body,
+        }
+    }
+
+    /// Apply the subject's proportions to a pose: every bone vector is scaled (limbs by
+    /// `stature * limb_ratio`, clavicles by `stature * shoulders`, the rest by
+    /// `stature`) outwards from the pelvis, then the body is moved vertically so that
+    /// its lowest foot joint stays where the source's was (feet stay on the floor).
+    pub fn apply(&self, pose: &Pose) -> Pose {
+        let mut out = *pose;
+        let lowest = |p: &Pose| {
+            [Joint::LAnkle, Joint::RAnkle, Joint::LToe, Joint::RToe]
+                .iter()
+                .map(|j| p[*j as usize][2])
+                .fold(f32::INFINITY, f32::min)
+        };
+        for j in 1..pose.len() {
+            let Some(parent) = PARENTS[j] else { continue };
+            let s = self.bone_scale(j) as f32;
+            for a in 0..3 {
+                out[j][a] = out[parent][a] + (pose[j][a] - pose[parent][a]) * s;
+            }
+        }
+        let dz = lowest(pose) - lowest(&out);
+        for p in out.iter_mut() {
+            p[2] += dz;
+        }
+        out
+    }
+
+    fn bone_scale(&self, child: usize) -> f64 {
+        use Joint::*;
+        let limb = [
+            LShoulder, LElbow, LWrist, LHand, LHandTip, RShoulder, RElbow, RWrist, RHand, RHandTip,
+            LKnee, LAnkle, LToe, RKnee, RAnkle, RToe,
+        ];
+        if child == LShoulder as usize || child == RShoulder as usize {
+            self.stature * self.shoulders
+        } else if limb.iter().any(|j| *j as usize == child) {
+            self.stature * self.limb_ratio
+        } else {
+            self.stature
+        }
+    }
+}
+
+/// The subject ids a split draws from.
+pub fn ids_for(split: Split) -> Vec<u32> {
+    match split {
+        Split::TestUnseen => (UNSEEN_BASE..UNSEEN_BASE + UNSEEN_SUBJECTS).collect(),
+        _ => (0..SEEN_SUBJECTS).collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn subjects_are_fixed_and_distinct() {
+        assert_eq!(Subject::new(3), Subject::new(3));
+        assert_ne!(Subject::new(3), Subject::new(4));
+        assert!(ids_for(Split::Train)
+            .iter()
+            .all(|i| !ids_for(Split::TestUnseen).contains(i)));
+    }
+
+    #[test]
+    fn proportions_scale_bones_and_keep_feet_down() {
+        let mut pose: Pose = [[0.0; 3]; 26];
+        // A stick figure: everything stacked up the z axis from the pelvis at 1 m,
+        // feet at the floor.
+        for (j, p) in pose.iter_mut().enumerate() {
+            p[2] = 1.0 + 0.02 * j as f32;
+        }
+        for j in [Joint::LKnee, Joint::RKnee] {
+            pose[j as usize] = [0.0, 0.0, 0.5];
+        }
+        for j in [Joint::LAnkle, Joint::RAnkle] {
+            pose[j as usize] = [0.0, 0.0, 0.08];
+        }
+        for j in [Joint::LToe, Joint::RToe] {
+            pose[j as usize] = [0.1, 0.0, 0.03];
+        }
+        for j in [Joint::LHip, Joint::RHip] {
+            pose[j as usize] = [0.0, 0.0, 0.95];
+        }
+        let s = Subject {
+            stature: 1.1,
+            limb_ratio: 1.0,
+            ..Subject::new(0)
+        };
+        let out = s.apply(&pose);
+        let lowest = out.iter().map(|p| p[2]).fold(f32::INFINITY, f32::min);
+        assert!((lowest - 0.03).abs() < 1e-6);
+        let shin = |p: &Pose| p[Joint::LKnee as usize][2] - p[Joint::LAnkle as usize][2];
+        assert!((shin(&out) / shin(&pose) - 1.1).abs() < 1e-5);
+    }
+}

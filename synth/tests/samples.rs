@@ -1,0 +1,200 @@
+//! The data engine end to end on the repository's motion clips: samples are
+//! consistent (joints inside the silhouettes), deterministic (same seed, same bytes),
+//! and bad input fails cleanly without leaving a half-written shard.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::Point3;
+use pvhpose_synth::dataset::{self, DatasetOptions};
+use pvhpose_synth::faults::FaultProfile;
+use pvhpose_synth::library::{self, Split};
+use pvhpose_synth::rigs;
+use pvhpose_synth::sample::{Generator, SampleConfig};
+
+fn mocap() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/mocap")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("pvhpose-synth-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn options(out: &Path, split: Split, seed: u64) -> DatasetOptions {
+    DatasetOptions {
+        mocap: mocap(),
+        rig: "ring8".into(),
+        split,
+        frames: 12,
+        seed,
+        out: out.to_path_buf(),
+        shard_size: 5,
+        config: SampleConfig::default(),
+    }
+}
+
+#[test]
+fn repository_clips_cover_every_split_but_validation() {
+    let clips = library::catalogue(&mocap()).unwrap();
+    let count = |s: Split| clips.iter().filter(|c| c.split == s).count();
+    assert!(count(Split::Train) >= 7, "{clips:#?}");
+    assert_eq!(
+        count(Split::TestUnseen),
+        2,
+        "the tired walk and CMU subject 94"
+    );
+    for c in &clips {
+        library::load(&mocap(), c).unwrap();
+    }
+}
+
+#[test]
+fn joints_project_inside_the_silhouettes() {
+    let rig = rigs::preset("ring8").unwrap();
+    for split in [Split::Train, Split::TestUnseen] {
+        let clips = dataset::load_clips(&mocap(), split).unwrap();
+        let cfg = SampleConfig {
+            faults: FaultProfile::none(),
+            ..Default::default()
+        };
+        let gen = Generator::new(&rig, clips, split, 3, cfg).unwrap();
+        let samples = dataset::make_range(&gen, 0..6, true).unwrap();
+        for s in &samples {
+            assert!(s.located, "the subject finder must find a clean body");
+            let mattes = s.mattes.as_ref().unwrap();
+            for (cam, m) in gen.rig().cameras().iter().zip(mattes) {
+                for (j, p) in s.joints_world.iter().enumerate() {
+                    let px = cam
+                        .project(&Point3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+                        .filter(|px| cam.contains_pixel(*px))
+                        .unwrap_or_else(|| panic!("joint {j} not in {}'s image", cam.name()));
+                    let v = m[px.y.round() as usize * cam.width() as usize + px.x.round() as usize];
+                    assert!(
+                        v > 0.5,
+                        "joint {j} projects outside {}'s silhouette ({v})",
+                        cam.name()
+                    );
+                }
+            }
+            // The joints lie inside the box, and the input hull holds the truth's body.
+            let half = gen.config().edge as f32 / 2.0;
+            assert!(s.joints.iter().all(|p| p.iter().all(|c| c.abs() < half)));
+            let occupied = s.truth[0].iter().filter(|v| **v > 0.5).count();
+            assert!(occupied > 500, "truth has {occupied} voxels");
+            assert!(s.input.iter().filter(|v| **v > 0.5).count() > 50);
+        }
+    }
+}
+
+fn read_tree(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut names: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    names.sort();
+    for p in names {
+        if p.is_dir() {
+            for (n, b) in read_tree(&p) {
+                out.push((
+                    format!("{}/{n}", p.file_name().unwrap().to_string_lossy()),
+                    b,
+                ));
+            }
+        } else {
+            out.push((
+                p.file_name().unwrap().to_string_lossy().to_string(),
+                std::fs::read(&p).unwrap(),
+            ));
+        }
+    }
+    out
+}
+
+#[test]
+fn same_seed_same_bytes_other_seed_other_bytes() {
+    let (a, b, c) = (tmp("a"), tmp("b"), tmp("c"));
+    let sa = dataset::generate(&options(&a, Split::Train, 11), &|_, _| {}).unwrap();
+    assert_eq!(sa.samples, 12);
+    assert_eq!(sa.shards.len(), 3);
+    dataset::generate(&options(&b, Split::Train, 11), &|_, _| {}).unwrap();
+    dataset::generate(&options(&c, Split::Train, 12), &|_, _| {}).unwrap();
+    let (ta, tb, tc) = (read_tree(&a), read_tree(&b), read_tree(&c));
+    assert_eq!(
+        ta.len(),
+        1 + 3 * 13,
+        "manifest + 13 arrays per shard: {:?}",
+        ta.iter().map(|x| &x.0).collect::<Vec<_>>()
+    );
+    assert!(ta == tb, "same seed must give byte-identical output");
+    let differ = ta
+        .iter()
+        .zip(&tc)
+        .filter(|(x, y)| x.0.ends_with("input.npy") && x.1 != y.1)
+        .count();
+    assert_eq!(differ, 3, "another seed must change every shard's input");
+    let manifest: serde_json::Value = serde_json::from_slice(&ta[0].1).unwrap();
+    assert_eq!(manifest["seed"], 11);
+    assert_eq!(manifest["split"], "train");
+    assert!(manifest["licences"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|l| l.as_str().unwrap().contains("CC BY-NC")));
+    for d in [a, b, c] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn bad_input_fails_cleanly() {
+    let out = tmp("bad");
+    let mut o = options(&out, Split::Train, 1);
+    o.rig = "ring9".into();
+    let e = dataset::generate(&o, &|_, _| {}).unwrap_err();
+    assert!(e.to_string().contains("`ring9` is not a preset"), "{e}");
+
+    // An output "folder" that is a file.
+    let file = tmp("file");
+    std::fs::write(&file, b"x").unwrap();
+    let e = dataset::generate(&options(&file, Split::Train, 1), &|_, _| {}).unwrap_err();
+    assert!(
+        e.to_string().starts_with(&file.display().to_string()),
+        "{e}"
+    );
+    let _ = std::fs::remove_file(&file);
+
+    // A truncated BVH in the library: a clear error, and nothing written.
+    let lib = tmp("lib");
+    std::fs::create_dir_all(&lib).unwrap();
+    let good = std::fs::read_to_string(mocap().join("bandai1_walk_normal_001_60f.bvh")).unwrap();
+    std::fs::write(
+        lib.join("bandai1_walk_normal_001_60f.bvh"),
+        &good[..good.len() / 2],
+    )
+    .unwrap();
+    let mut o = options(&out, Split::Train, 1);
+    o.mocap = lib.clone();
+    let e = dataset::generate(&o, &|_, _| {}).unwrap_err();
+    assert!(
+        e.to_string().contains("bandai1_walk_normal_001_60f.bvh"),
+        "{e}"
+    );
+    let left: Vec<_> = std::fs::read_dir(&out)
+        .map(|r| r.count())
+        .into_iter()
+        .collect();
+    assert!(left.iter().all(|n| *n == 0), "no shard may be left behind");
+    // A split with no clips in the library.
+    let mut o = options(&out, Split::Validation, 1);
+    o.mocap = mocap();
+    let e = dataset::generate(&o, &|_, _| {}).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("no clip of the library belongs to `validation`"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&lib);
+    let _ = std::fs::remove_dir_all(&out);
+}
