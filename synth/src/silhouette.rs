@@ -291,4 +291,47 @@ mod tests {
         assert!(uni > 500, "silhouette of {uni} pixels is too small to test");
         assert!(iou > 0.98, "IoU {iou}");
     }
+
+    /// A sphere (a capsule with both ends together) seen by an undistorted pinhole:
+    /// its silhouette is exactly the set of pixels whose ray makes an angle of at most
+    /// asin(r / D) with the direction to the centre, computed here from K^-1 alone.
+    #[test]
+    fn sphere_silhouette_matches_its_analytic_projection() {
+        let (w, h, f) = (200u32, 150u32, 180.0);
+        let cam = Camera::look_at(
+            "c",
+            w,
+            h,
+            Intrinsics::new(f, f, 99.5, 74.5),
+            Distortion::default(),
+            Point3::new(0.0, -3.0, 1.2),
+            Point3::new(0.3, 0.0, 1.0),
+            Vector3::z(),
+        )
+        .unwrap();
+        let centre = Point3::new(0.35, 0.1, 1.1);
+        let r = 0.3;
+        let cap = Capsule {
+            a: centre,
+            b: centre,
+            radius: r,
+        };
+        let rays = RayTable::new(&cam);
+        let mut m = vec![0.0; (w * h) as usize];
+        render(&cam, &rays, &[cap], &mut m);
+        let c = cam.world_to_camera(&centre).coords;
+        let half = (r / c.norm()).asin();
+        let (mut inter, mut uni) = (0, 0);
+        for y in 0..h {
+            for x in 0..w {
+                let d = Vector3::new((x as f64 - 99.5) / f, (y as f64 - 74.5) / f, 1.0);
+                let inside = d.normalize().dot(&c.normalize()).acos() <= half;
+                let got = m[(y * w + x) as usize] >= 0.5;
+                inter += (got && inside) as usize;
+                uni += (got || inside) as usize;
+            }
+        }
+        let iou = inter as f64 / uni as f64;
+        assert!(uni > 800 && iou > 0.98, "IoU {iou} over {uni} pixels");
+    }
 }
