@@ -3,13 +3,15 @@
 //! A [`BodyModel`] is one synthetic subject's fixed shape; posed by a canonical
 //! 26-joint [`Pose`] it gives a [`PosedBody`], which renders anti-aliased silhouettes
 //! and its true occupancy on any voxel grid. Two models exist: the fast parametric
-//! [`CapsuleBody`] here, and the MakeHuman mesh (`makehuman`).
+//! [`CapsuleBody`] here (capsules along the limbs, ellipsoids for chest, abdomen and head), and the MakeHuman mesh (`makehuman`).
 
 use nalgebra::Point3;
 use pvhpose::skeleton::{Joint, Pose};
 use pvhpose::{Aabb, Camera, Grid};
 
-use crate::silhouette::{self, Capsule, RayTable};
+use nalgebra::{Matrix3, Vector3};
+
+use crate::silhouette::{self, Capsule, Ellipsoid, RayTable};
 
 /// A body in one pose.
 pub trait PosedBody {
@@ -54,19 +56,18 @@ impl Default for CapsuleBody {
 }
 
 /// (from, to, base radius, is trunk) for the parametric body.
-const SEGMENTS: [(Joint, Joint, f64, bool); 25] = {
+const SEGMENTS: [(Joint, Joint, f64, bool); 24] = {
     use Joint::*;
     [
-        (Pelvis, Spine, 0.115, true),
-        (Spine, Chest, 0.12, true),
-        (Chest, Neck, 0.105, true),
+        (Pelvis, Spine, 0.1, true),
+        (Spine, Chest, 0.1, true),
+        (Chest, Neck, 0.09, true),
         (LHip, RHip, 0.085, true),
         (LHip, LShoulder, 0.065, true),
         (RHip, RShoulder, 0.065, true),
         (LClavicle, LShoulder, 0.055, true),
         (RClavicle, RShoulder, 0.055, true),
         (Neck, Head, 0.055, false),
-        (Head, HeadTop, 0.095, false),
         (LShoulder, LElbow, 0.05, false),
         (LElbow, LWrist, 0.04, false),
         (LWrist, LHand, 0.035, false),
@@ -85,11 +86,22 @@ const SEGMENTS: [(Joint, Joint, f64, bool); 25] = {
     ]
 };
 
-/// A posed capsule body.
+/// A posed parametric body.
 #[derive(Clone, Debug)]
 pub struct PosedCapsules {
-    /// The capsules.
+    /// The capsules (limbs, neck, trunk frame).
     pub capsules: Vec<Capsule>,
+    /// The ellipsoids (chest, abdomen, head).
+    pub ellipsoids: Vec<Ellipsoid>,
+}
+
+/// An orthonormal frame whose third axis is `up` and first axis is as close as possible
+/// to `side`; `None` when they are (nearly) parallel or degenerate.
+fn frame(up: Vector3<f64>, side: Vector3<f64>) -> Option<Matrix3<f64>> {
+    let z = up.try_normalize(1e-9)?;
+    let x = (side - z * side.dot(&z)).try_normalize(1e-9)?;
+    let y = z.cross(&x);
+    Some(Matrix3::from_columns(&[x, y, z]))
 }
 
 impl BodyModel for CapsuleBody {
@@ -119,13 +131,63 @@ impl BodyModel for CapsuleBody {
                 });
             }
         }
-        PosedCapsules { capsules }
+        // Chest, abdomen and head as ellipsoids (side, front, up semi-axes).
+        let g = self.girth;
+        let mut ellipsoids = Vec::new();
+        let shoulders = p(Joint::LShoulder) - p(Joint::RShoulder);
+        let hips = p(Joint::LHip) - p(Joint::RHip);
+        let mut add =
+            |centre: Point3<f64>, up: Vector3<f64>, side: Vector3<f64>, radii: [f64; 3]| {
+                if let Some(axes) = frame(up, side) {
+                    ellipsoids.push(Ellipsoid {
+                        center: centre,
+                        axes,
+                        radii,
+                    });
+                }
+            };
+        let chest_up = p(Joint::Neck) - p(Joint::Spine);
+        add(
+            Point3::from((p(Joint::Chest).coords * 2.0 + p(Joint::Neck).coords) / 3.0),
+            chest_up,
+            shoulders,
+            [
+                (0.4 * shoulders.norm()).max(0.12) * g * self.trunk,
+                0.11 * g * self.trunk,
+                0.55 * chest_up.norm(),
+            ],
+        );
+        let belly_up = p(Joint::Spine) - p(Joint::Pelvis);
+        add(
+            Point3::from((p(Joint::Pelvis).coords + p(Joint::Spine).coords) / 2.0),
+            belly_up,
+            hips,
+            [
+                (0.75 * hips.norm()).max(0.12) * g * self.trunk,
+                0.11 * g * self.trunk * self.trunk,
+                0.5 * belly_up.norm() + 0.06,
+            ],
+        );
+        let head_up = p(Joint::HeadTop) - p(Joint::Head);
+        add(
+            Point3::from((p(Joint::Head).coords + p(Joint::HeadTop).coords) / 2.0),
+            head_up,
+            shoulders,
+            [0.075 * g, 0.095 * g, 0.5 * head_up.norm() + 0.015],
+        );
+        PosedCapsules {
+            capsules,
+            ellipsoids,
+        }
     }
 }
 
 impl PosedBody for PosedCapsules {
     fn silhouette(&self, cam: &Camera, rays: &RayTable, out: &mut [f32]) {
         silhouette::render(cam, rays, &self.capsules, out);
+        for e in &self.ellipsoids {
+            silhouette::render_ellipsoid(cam, rays, e, out);
+        }
     }
 
     fn occupancy(&self, grid: &Grid, out: &mut [f32]) {
@@ -176,6 +238,34 @@ impl PosedBody for PosedCapsules {
                 }
             }
         }
+        for e in &self.ellipsoids {
+            let c = grid.world_to_grid(&e.center);
+            let reach = e.reach() + v;
+            let index = |x: f64| x / v + n as f64 * 0.5 - 0.5;
+            let lo: Vec<usize> = (0..3)
+                .map(|a| index(c[a] - reach).floor().clamp(0.0, (n - 1) as f64) as usize)
+                .collect();
+            let hi: Vec<usize> = (0..3)
+                .map(|a| index(c[a] + reach).ceil().clamp(0.0, (n - 1) as f64) as usize)
+                .collect();
+            let local = Ellipsoid {
+                center: c,
+                axes: grid.rotation().inverse().matrix() * e.axes,
+                radii: e.radii,
+            };
+            for k in lo[2]..=hi[2] {
+                for j in lo[1]..=hi[1] {
+                    for i in lo[0]..=hi[0] {
+                        let q = grid.index_to_local(i as f64, j as f64, k as f64);
+                        let occ = (0.5 - local.signed_distance(&q) / v).clamp(0.0, 1.0) as f32;
+                        let o = &mut out[(k * n + j) * n + i];
+                        if occ > *o {
+                            *o = occ;
+                        }
+                    }
+                }
+            }
+        }
     }
 
     fn bounds(&self) -> Aabb {
@@ -187,6 +277,12 @@ impl PosedBody for PosedCapsules {
                     min[ax] = min[ax].min(p[ax] - c.radius);
                     max[ax] = max[ax].max(p[ax] + c.radius);
                 }
+            }
+        }
+        for e in &self.ellipsoids {
+            for ax in 0..3 {
+                min[ax] = min[ax].min(e.center[ax] - e.reach());
+                max[ax] = max[ax].max(e.center[ax] + e.reach());
             }
         }
         Aabb { min, max }

@@ -41,6 +41,41 @@ impl Capsule {
     }
 }
 
+/// An ellipsoid: centre, three orthonormal axes (columns of `axes`) and the semi-axis
+/// lengths along them (world metres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ellipsoid {
+    /// Centre.
+    pub center: Point3<f64>,
+    /// Unit axes as columns.
+    pub axes: nalgebra::Matrix3<f64>,
+    /// Semi-axis lengths.
+    pub radii: [f64; 3],
+}
+
+impl Ellipsoid {
+    /// Normalised radius of `p`: < 1 inside, 1 on the surface.
+    pub fn level(&self, p: &Point3<f64>) -> f64 {
+        let q = self.axes.transpose() * (p - self.center);
+        (0..3)
+            .map(|i| (q[i] / self.radii[i]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    }
+
+    /// Approximate signed distance to the surface (exact for a sphere; scaled by the
+    /// smallest semi-axis otherwise, which errs towards sharper edges).
+    pub fn signed_distance(&self, p: &Point3<f64>) -> f64 {
+        let rmin = self.radii.iter().cloned().fold(f64::INFINITY, f64::min);
+        (self.level(p) - 1.0) * rmin
+    }
+
+    /// A bounding radius.
+    pub fn reach(&self) -> f64 {
+        self.radii.iter().cloned().fold(0.0, f64::max)
+    }
+}
+
 /// Per-camera table of undistorted ray directions in camera coordinates, one per pixel
 /// centre, `(x, y, 1)` scaled to unit length.
 #[derive(Clone, Debug)]
@@ -182,6 +217,84 @@ pub fn render(cam: &Camera, rays: &RayTable, capsules: &[Capsule], out: &mut [f3
                 if cov > out[i] {
                     out[i] = cov;
                 }
+            }
+        }
+    }
+}
+
+/// Add the silhouette of `e` to `out` (max with what is there), as [`render`] does for
+/// capsules: coverage from the ray's closest approach to the surface, in pixels.
+pub fn render_ellipsoid(cam: &Camera, rays: &RayTable, e: &Ellipsoid, out: &mut [f32]) {
+    let (w, h) = (rays.width as usize, rays.height as usize);
+    if out.len() != w * h {
+        return;
+    }
+    let f = cam.intrinsics().fx.min(cam.intrinsics().fy);
+    let c = cam.world_to_camera(&e.center).coords;
+    let reach = e.reach();
+    if c.z <= reach {
+        return;
+    }
+    // Screen bounds of the bounding sphere.
+    let (mut x0, mut y0, mut x1, mut y1) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for dx in [-1.0, 1.0] {
+        for dy in [-1.0, 1.0] {
+            for dz in [-1.0, 1.0] {
+                let Some(px) =
+                    cam.project_camera(&Point3::from(c + Vector3::new(dx, dy, dz) * reach))
+                else {
+                    return;
+                };
+                x0 = x0.min(px.x);
+                y0 = y0.min(px.y);
+                x1 = x1.max(px.x);
+                y1 = y1.max(px.y);
+            }
+        }
+    }
+    if x1 < -2.0 || y1 < -2.0 || x0 > w as f64 + 2.0 || y0 > h as f64 + 2.0 {
+        return;
+    }
+    let (xs, xe) = (
+        (x0 - 2.0).floor().max(0.0) as usize,
+        ((x1 + 2.0).ceil().max(0.0) as usize).min(w - 1),
+    );
+    let (ys, ye) = (
+        (y0 - 2.0).floor().max(0.0) as usize,
+        ((y1 + 2.0).ceil().max(0.0) as usize).min(h - 1),
+    );
+    // The ellipsoid in camera coordinates, scaled to the unit sphere: q = S A^T (x - c).
+    let a = cam.rotation().matrix() * e.axes;
+    let inv = nalgebra::Matrix3::from_diagonal(&Vector3::new(
+        1.0 / e.radii[0],
+        1.0 / e.radii[1],
+        1.0 / e.radii[2],
+    )) * a.transpose();
+    let o = inv * (-c);
+    let rmin = e.radii.iter().cloned().fold(f64::INFINITY, f64::min);
+    for y in ys..=ye {
+        for x in xs..=xe {
+            let i = y * w + x;
+            if out[i] >= 1.0 {
+                continue;
+            }
+            let r = rays.dirs[i];
+            let d = inv * Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64);
+            let t = (-o.dot(&d) / d.norm_squared()).max(0.0);
+            let level = (o + d * t).norm();
+            // Depth of the closest approach, for metres -> pixels.
+            let depth = (Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64) * t)
+                .z
+                .max(1e-6);
+            let d_px = (level - 1.0) * rmin * f / depth;
+            let cov = (0.5 - d_px).clamp(0.0, 1.0) as f32;
+            if cov > out[i] {
+                out[i] = cov;
             }
         }
     }
