@@ -288,3 +288,65 @@ impl PosedBody for PosedCapsules {
         Aabb { min, max }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pvhpose::rig::grid_rotation_for;
+    use pvhpose::Axis;
+
+    #[test]
+    fn capsule_occupancy_has_the_capsule_volume() {
+        let cap = Capsule {
+            a: Point3::new(-0.2, 0.1, 0.9),
+            b: Point3::new(0.3, -0.1, 1.3),
+            radius: 0.15,
+        };
+        let body = PosedCapsules {
+            capsules: vec![cap],
+            ellipsoids: vec![],
+        };
+        let grid = Grid::new(
+            Point3::new(0.0, 0.0, 1.0),
+            1.2,
+            64,
+            grid_rotation_for(Axis::PosZ),
+        )
+        .unwrap();
+        let mut occ = vec![0.0; grid.len()];
+        body.occupancy(&grid, &mut occ);
+        let v = grid.voxel_size().powi(3);
+        let got: f64 = occ.iter().map(|o| *o as f64).sum::<f64>() * v;
+        let len = (cap.b - cap.a).norm();
+        let want = std::f64::consts::PI * 0.15f64.powi(2) * len
+            + 4.0 / 3.0 * std::f64::consts::PI * 0.15f64.powi(3);
+        assert!((got / want - 1.0).abs() < 0.02, "{got} vs {want}");
+    }
+
+    #[test]
+    fn ellipsoid_occupancy_has_the_ellipsoid_volume() {
+        let axes = nalgebra::Rotation3::from_euler_angles(0.4, 0.1, -0.6).into_inner();
+        let e = Ellipsoid {
+            center: Point3::new(0.1, 0.0, 1.0),
+            axes,
+            radii: [0.3, 0.2, 0.15],
+        };
+        let body = PosedCapsules {
+            capsules: vec![],
+            ellipsoids: vec![e],
+        };
+        let grid = Grid::new(
+            Point3::new(0.0, 0.0, 1.0),
+            1.2,
+            64,
+            grid_rotation_for(Axis::PosZ),
+        )
+        .unwrap();
+        let mut occ = vec![0.0; grid.len()];
+        body.occupancy(&grid, &mut occ);
+        let got: f64 = occ.iter().map(|o| *o as f64).sum::<f64>() * grid.voxel_size().powi(3);
+        let want = 4.0 / 3.0 * std::f64::consts::PI * 0.3 * 0.2 * 0.15;
+        // The surface distance is approximate for an ellipsoid: a few per cent.
+        assert!((got / want - 1.0).abs() < 0.05, "{got} vs {want}");
+    }
+}

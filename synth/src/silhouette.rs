@@ -447,4 +447,49 @@ mod tests {
         let iou = inter as f64 / uni as f64;
         assert!(uni > 800 && iou > 0.98, "IoU {iou} over {uni} pixels");
     }
+
+    #[test]
+    fn ellipsoid_silhouette_matches_brute_force() {
+        let cam = Camera::look_at(
+            "c",
+            160,
+            120,
+            Intrinsics::new(150.0, 150.0, 79.5, 59.5),
+            Distortion::from_opencv([-0.15, 0.03, 0.0, 0.0, 0.0]),
+            Point3::new(2.0, -1.5, 1.3),
+            Point3::new(0.0, 0.0, 1.0),
+            Vector3::z(),
+        )
+        .unwrap();
+        let axes = nalgebra::Rotation3::from_euler_angles(0.3, -0.2, 0.7).into_inner();
+        let e = Ellipsoid {
+            center: Point3::new(0.05, 0.0, 1.0),
+            axes,
+            radii: [0.25, 0.12, 0.4],
+        };
+        let rays = RayTable::new(&cam);
+        let mut m = vec![0.0; 160 * 120];
+        render_ellipsoid(&cam, &rays, &e, &mut m);
+        let (mut inter, mut uni) = (0, 0);
+        for y in 0..120 {
+            for x in 0..160 {
+                let ray = cam.pixel_to_ray(Point2::new(x as f64, y as f64)).unwrap();
+                let d0 = (e.center - ray.origin).norm();
+                let mut s = d0 - 0.5;
+                let mut inside = false;
+                while s < d0 + 0.5 {
+                    if e.level(&ray.at(s)) <= 1.0 {
+                        inside = true;
+                        break;
+                    }
+                    s += 0.002;
+                }
+                let got = m[y * 160 + x] >= 0.5;
+                inter += (got && inside) as usize;
+                uni += (got || inside) as usize;
+            }
+        }
+        let iou = inter as f64 / uni as f64;
+        assert!(uni > 500 && iou > 0.97, "IoU {iou} over {uni} pixels");
+    }
 }
