@@ -71,6 +71,8 @@ pub struct Locator {
     grid: Grid,
     opts: LocateOptions,
     coarse: Vec<f32>,
+    /// The z-slices of the cube that lie inside the capture volume.
+    slab: std::ops::Range<usize>,
     labels: Vec<u32>,
     stack: Vec<u32>,
     up: Vector3<f64>,
@@ -115,11 +117,18 @@ impl Locator {
         let edge = size.max();
         let res = ((edge / opts.voxel).ceil() as usize).clamp(4, opts.max_res);
         let grid = Grid::for_rig(rig, vol.center(), edge, res)?;
+        // The cube is as wide as the volume's widest side; only the slices within the
+        // volume's vertical extent are searched.
+        let height = size.dot(&rig.up().vector().abs());
+        let skip =
+            (((edge - height) / 2.0 / grid.voxel_size()).floor().max(0.0) as usize).min(res / 2);
+        let slab = skip..res - skip;
         Ok(Locator {
             builder,
             grid,
             opts,
             coarse: vec![0.0; grid.len()],
+            slab,
             labels: vec![0; grid.len()],
             stack: Vec::with_capacity(1024),
             up: rig.up().vector(),
@@ -144,7 +153,7 @@ impl Locator {
     pub fn find(&mut self, mattes: &[MatteView<'_>], out: &mut Vec<Subject>) -> Result<usize> {
         out.clear();
         self.builder
-            .build_into(&self.grid, mattes, &mut self.coarse)?;
+            .build_slab_into(&self.grid, mattes, &mut self.coarse, self.slab.clone())?;
         let n = self.grid.res();
         let v = self.grid.voxel_size();
         let voxel_volume = v * v * v;

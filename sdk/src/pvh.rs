@@ -283,6 +283,19 @@ impl PvhBuilder {
     /// Build the PVH on `grid` into `out` (`res^3` values, `[k][j][i]`). Allocates
     /// nothing. On error `out` holds partial results.
     pub fn build_into(&self, grid: &Grid, mattes: &[MatteView<'_>], out: &mut [f32]) -> Result<()> {
+        self.build_slab_into(grid, mattes, out, 0..grid.res())
+    }
+
+    /// As [`PvhBuilder::build_into`], but only the z-slices `slab` are computed; the
+    /// others are set to 0. Lets a search over a wide, low capture volume skip the air
+    /// above it.
+    pub fn build_slab_into(
+        &self,
+        grid: &Grid,
+        mattes: &[MatteView<'_>],
+        out: &mut [f32],
+        slab: std::ops::Range<usize>,
+    ) -> Result<()> {
         self.check_mattes(mattes)?;
         let n = grid.res();
         if out.len() != grid.len() {
@@ -300,6 +313,10 @@ impl PvhBuilder {
         let row = |scratch: &mut RowScratch, (row_index, chunk): (usize, &mut [f32])| {
             let j = row_index % n;
             let k = row_index / n;
+            if !slab.contains(&k) {
+                chunk.fill(0.0);
+                return;
+            }
             if let Some(cam) = self.process_row(grid, mattes, j, k, chunk, scratch) {
                 let _ = bad.compare_exchange(0, cam + 1, Ordering::Relaxed, Ordering::Relaxed);
             }
