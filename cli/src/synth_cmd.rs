@@ -45,9 +45,10 @@ pub struct SynthArgs {
     /// Samples per shard.
     #[arg(long, default_value_t = 256)]
     shard_size: usize,
-    /// Fraction of the rig's resolution the mattes are rendered at.
-    #[arg(long, default_value_t = 0.25)]
-    matte_scale: f64,
+    /// Fraction of the rig's resolution the mattes are rendered at (default: the
+    /// preset's, e.g. 0.25 for ring8, 1 for arc6).
+    #[arg(long)]
+    matte_scale: Option<f64>,
     /// Worker threads.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -74,7 +75,9 @@ pub fn run(a: SynthArgs) -> CliResult {
         .into());
     }
     let config = SampleConfig {
-        matte_scale: a.matte_scale,
+        matte_scale: a
+            .matte_scale
+            .unwrap_or_else(|| rigs::default_matte_scale(&a.rig)),
         truth_res: a.truth.clone(),
         faults,
         combine: a.combine,

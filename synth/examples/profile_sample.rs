@@ -18,7 +18,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let gen = Generator::new(&rig, clips, Split::Train, 1, SampleConfig::default())?;
     let small = gen.rig().clone();
     let rays: Vec<RayTable> = small.cameras().iter().map(RayTable::new).collect();
-    let body = Subject::new(0).body.pose(&pose);
+    let body = Subject::new(0)?.body.pose(&pose);
     let n = 50;
     let mut m = vec![0.0f32; 480 * 270];
     let t = Instant::now();

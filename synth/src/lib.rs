@@ -32,6 +32,8 @@ pub mod bvh;
 pub mod dataset;
 pub mod faults;
 pub mod library;
+pub mod makehuman;
+pub mod mesh_raster;
 pub mod retarget;
 pub mod rigs;
 pub mod rng;

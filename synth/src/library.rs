@@ -230,7 +230,7 @@ fn assign(clips: &mut [Clip]) {
             },
             "bandai2" => match () {
                 _ if c.style == "elderly" => Split::TestUnseen,
-                _ if c.take >= 2 && action_no % 2 == 1 => Split::Validation,
+                _ if c.take >= 2 && !action_no.is_multiple_of(2) => Split::Validation,
                 _ if c.take >= 2 => Split::TestSeen,
                 _ => Split::Train,
             },

@@ -21,6 +21,17 @@ pub const PRESETS: [&str; 4] = ["ring8", "h36m4", "arc6", "panoptic"];
 const PANOPTIC_JSON: &str =
     include_str!("../../tests/data/panoptic/calibration_150821_dance1_hd.json");
 
+/// The fraction of a preset's resolution its mattes are rendered at for training data:
+/// enough pixels per input voxel (a 32^3 voxel of a 2.2 m box is 7 cm), no more.
+/// `arc6`'s subjects are tens of pixels tall, so it keeps its full resolution.
+pub fn default_matte_scale(name: &str) -> f64 {
+    match name {
+        "arc6" => 1.0,
+        "h36m4" => 0.5,
+        _ => 0.25,
+    }
+}
+
 /// Focal length in pixels for a horizontal field of view.
 fn focal(width: u32, hfov_deg: f64) -> f64 {
     width as f64 * 0.5 / (hfov_deg.to_radians() * 0.5).tan()

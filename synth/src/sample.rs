@@ -196,7 +196,7 @@ impl Generator {
         let subjects = subject::ids_for(split)
             .into_iter()
             .map(Subject::new)
-            .collect();
+            .collect::<Result<Vec<_>>>()?;
         let pvh = PvhBuilder::new(
             &rig,
             PvhOptions {

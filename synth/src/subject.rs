@@ -9,8 +9,9 @@
 use pvhpose::skeleton::{Joint, Pose, PARENTS};
 use rand::RngExt;
 
-use crate::body::CapsuleBody;
+use crate::body::{BodyModel, CapsuleBody, PosedBody, PosedCapsules};
 use crate::library::Split;
+use crate::makehuman::{MakeHumanBody, PosedMesh, Shape};
 use crate::rng::rng_for;
 
 /// Number of subjects seen in training.
@@ -34,34 +35,122 @@ pub struct Subject {
     pub limb_ratio: f64,
     /// Shoulder width factor (0.9 to 1.15).
     pub shoulders: f64,
-    /// The body's girth (capsule radii).
+    /// The body: the MakeHuman mesh for even ids, the parametric body for odd ones.
     #[serde(skip)]
-    pub body: CapsuleBody,
-    /// `girth`, `trunk`, `limbs` of the body, for the manifest.
-    pub shape: [f64; 3],
+    pub body: SubjectBody,
+    /// The body's description, for the manifest.
+    pub body_kind: String,
+}
+
+/// A subject's body, of either model.
+#[derive(Clone, Debug)]
+pub enum SubjectBody {
+    /// The parametric capsule-and-ellipsoid body.
+    Capsules(CapsuleBody),
+    /// The MakeHuman mesh with a shape.
+    Mesh(Box<MakeHumanBody>),
+}
+
+impl PartialEq for SubjectBody {
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (SubjectBody::Capsules(a), SubjectBody::Capsules(b)) => a == b,
+            (SubjectBody::Mesh(a), SubjectBody::Mesh(b)) => a.shape() == b.shape(),
+            _ => false,
+        }
+    }
+}
+
+/// A posed subject body.
+pub enum PosedSubject {
+    /// Parametric.
+    Capsules(PosedCapsules),
+    /// Mesh.
+    Mesh(PosedMesh),
+}
+
+impl BodyModel for SubjectBody {
+    type Posed = PosedSubject;
+    fn pose(&self, pose: &Pose) -> PosedSubject {
+        match self {
+            SubjectBody::Capsules(b) => PosedSubject::Capsules(b.pose(pose)),
+            SubjectBody::Mesh(b) => PosedSubject::Mesh(b.pose(pose)),
+        }
+    }
+}
+
+impl PosedBody for PosedSubject {
+    fn silhouette(
+        &self,
+        cam: &pvhpose::Camera,
+        rays: &crate::silhouette::RayTable,
+        out: &mut [f32],
+    ) {
+        match self {
+            PosedSubject::Capsules(b) => b.silhouette(cam, rays, out),
+            PosedSubject::Mesh(b) => b.silhouette(cam, rays, out),
+        }
+    }
+    fn occupancy(&self, grid: &pvhpose::Grid, out: &mut [f32]) {
+        match self {
+            PosedSubject::Capsules(b) => b.occupancy(grid, out),
+            PosedSubject::Mesh(b) => b.occupancy(grid, out),
+        }
+    }
+    fn bounds(&self) -> pvhpose::Aabb {
+        match self {
+            PosedSubject::Capsules(b) => b.bounds(),
+            PosedSubject::Mesh(b) => b.bounds(),
+        }
+    }
 }
 
 impl Subject {
-    /// Subject `id`, deterministic.
-    pub fn new(id: u32) -> Subject {
+    /// Subject `id`, deterministic. Fails only if the embedded MakeHuman asset is
+    /// unreadable.
+    pub fn new(id: u32) -> crate::Result<Subject> {
         let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
         let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
         let stature = u(0.88, 1.12);
         let limb_ratio = u(0.94, 1.06);
         let shoulders = u(0.9, 1.15);
-        let body = CapsuleBody {
-            girth: u(0.85, 1.25),
-            trunk: u(0.9, 1.3),
-            limbs: u(0.85, 1.2),
+        let (body, body_kind) = if id.is_multiple_of(2) {
+            let shape = Shape {
+                gender: u(0.0, 1.0),
+                age: u(0.0, 0.5),
+                weight: u(0.15, 0.9),
+                muscle: u(0.2, 0.85),
+                height: u(0.3, 0.7),
+                proportions: u(0.3, 0.8),
+            };
+            let kind = format!(
+                "makehuman gender {:.2} age {:.2} weight {:.2} muscle {:.2} height {:.2} proportions {:.2}",
+                shape.gender, shape.age, shape.weight, shape.muscle, shape.height, shape.proportions
+            );
+            (
+                SubjectBody::Mesh(Box::new(MakeHumanBody::new(shape)?)),
+                kind,
+            )
+        } else {
+            let b = CapsuleBody {
+                girth: u(0.85, 1.2),
+                trunk: u(0.9, 1.25),
+                limbs: u(0.85, 1.2),
+            };
+            let kind = format!(
+                "capsules girth {:.2} trunk {:.2} limbs {:.2}",
+                b.girth, b.trunk, b.limbs
+            );
+            (SubjectBody::Capsules(b), kind)
         };
-        Subject {
+        Ok(Subject {
             id,
             stature,
             limb_ratio,
             shoulders,
-            shape: [body.girth, body.trunk, body.limbs],
             body,
-        }
+            body_kind,
+        })
     }
 
     /// Apply the subject's proportions to a pose: every bone vector is scaled (limbs by
@@ -120,8 +209,16 @@ mod tests {
 
     #[test]
     fn subjects_are_fixed_and_distinct() {
-        assert_eq!(Subject::new(3), Subject::new(3));
-        assert_ne!(Subject::new(3), Subject::new(4));
+        assert_eq!(Subject::new(3).unwrap(), Subject::new(3).unwrap());
+        assert_ne!(Subject::new(3).unwrap(), Subject::new(5).unwrap());
+        assert!(matches!(
+            Subject::new(4).unwrap().body,
+            SubjectBody::Mesh(_)
+        ));
+        assert!(matches!(
+            Subject::new(5).unwrap().body,
+            SubjectBody::Capsules(_)
+        ));
         assert!(ids_for(Split::Train)
             .iter()
             .all(|i| !ids_for(Split::TestUnseen).contains(i)));
@@ -150,7 +247,7 @@ mod tests {
         let s = Subject {
             stature: 1.1,
             limb_ratio: 1.0,
-            ..Subject::new(0)
+            ..Subject::new(1).unwrap()
         };
         let out = s.apply(&pose);
         let lowest = out.iter().map(|p| p[2]).fold(f32::INFINITY, f32::min);

@@ -69,9 +69,18 @@ fn joints_project_inside_the_silhouettes() {
                         .project(&Point3::new(p[0] as f64, p[1] as f64, p[2] as f64))
                         .filter(|px| cam.contains_pixel(*px))
                         .unwrap_or_else(|| panic!("joint {j} not in {}'s image", cam.name()));
-                    let v = m[px.y.round() as usize * cam.width() as usize + px.x.round() as usize];
+                    // Joints on the surface (crown, fingertips) sit on the silhouette's
+                    // edge: inside means within two pixels (2.6 cm here) of a pixel that
+                    // is at least half covered.
+                    let (w, h) = (cam.width() as i64, cam.height() as i64);
+                    let (x, y) = (px.x.round() as i64, px.y.round() as i64);
+                    let v = (-2..=2)
+                        .flat_map(|dy| (-2..=2).map(move |dx| (x + dx, y + dy)))
+                        .filter(|(x, y)| *x >= 0 && *y >= 0 && *x < w && *y < h)
+                        .map(|(x, y)| m[(y * w + x) as usize])
+                        .fold(0.0f32, f32::max);
                     assert!(
-                        v > 0.5,
+                        v >= 0.5,
                         "joint {j} projects outside {}'s silhouette ({v})",
                         cam.name()
                     );
