@@ -27,6 +27,9 @@ pub struct LocateOptions {
     pub min_volume: f64,
     /// Edge of the box returned for each person, metres (the network's box).
     pub box_edge: f64,
+    /// Voxels a side of the per-person refinement hull (0: no refinement). The
+    /// network's own resolution, so the box is centred on what the network will see.
+    pub refine_res: usize,
 }
 
 impl Default for LocateOptions {
@@ -37,6 +40,7 @@ impl Default for LocateOptions {
             threshold: 0.5,
             min_volume: 0.03,
             box_edge: 2.2,
+            refine_res: 32,
         }
     }
 }
@@ -44,7 +48,8 @@ impl Default for LocateOptions {
 /// One person found in the capture volume.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Subject {
-    /// Occupancy-weighted centroid, world metres: the centre of the box to use.
+    /// The centre of the box to use, world metres: the occupancy-weighted centroid
+    /// across the up axis, the middle of the hull's vertical extent along it.
     pub center: Point3<f64>,
     /// World axis-aligned bounds of the component's voxels (voxel extents included).
     pub bounds: Aabb,
@@ -75,7 +80,120 @@ pub struct Locator {
     slab: std::ops::Range<usize>,
     labels: Vec<u32>,
     stack: Vec<u32>,
+    fine: Vec<f32>,
+    fine_labels: Vec<u32>,
     up: Vector3<f64>,
+}
+
+/// One connected component, in voxel index space.
+struct Component {
+    count: usize,
+    weight: f64,
+    sum: Vector3<f64>,
+    lo: [usize; 3],
+    hi: [usize; 3],
+}
+
+impl Component {
+    /// The person it describes: centre horizontally at the occupancy centroid and
+    /// vertically at the middle of the component's extent (the centroid sits high, as
+    /// the trunk carries the volume, and a box around it would cut off tall people's
+    /// feet), with world bounds, height and volume.
+    fn subject(&self, grid: &Grid, up: &Vector3<f64>) -> Subject {
+        let c = self.sum / self.weight;
+        let mid_z = 0.5 * (self.lo[2] + self.hi[2]) as f64;
+        let center = grid.grid_to_world(&grid.index_to_local(c.x, c.y, mid_z));
+        let mut min = [f64::INFINITY; 3];
+        let mut max = [f64::NEG_INFINITY; 3];
+        for corner in 0..8 {
+            let pick = |a: usize| {
+                if corner >> a & 1 == 0 {
+                    self.lo[a] as f64 - 0.5
+                } else {
+                    self.hi[a] as f64 + 0.5
+                }
+            };
+            let p = grid.grid_to_world(&grid.index_to_local(pick(0), pick(1), pick(2)));
+            for a in 0..3 {
+                min[a] = min[a].min(p[a]);
+                max[a] = max[a].max(p[a]);
+            }
+        }
+        let bounds = Aabb { min, max };
+        let v = grid.voxel_size();
+        Subject {
+            center,
+            bounds,
+            height: bounds.size().dot(&up.abs()),
+            volume: self.count as f64 * v * v * v,
+            voxels: self.count,
+        }
+    }
+}
+
+/// Label the 26-connected components of `values >= threshold` on an `n^3` grid and
+/// hand each to `f`.
+fn components(
+    values: &[f32],
+    n: usize,
+    threshold: f32,
+    labels: &mut [u32],
+    stack: &mut Vec<u32>,
+    mut f: impl FnMut(Component),
+) {
+    labels.fill(0);
+    let mut next = 0u32;
+    let idx = |i: usize, j: usize, k: usize| (k * n + j) * n + i;
+    for start in 0..values.len() {
+        if labels[start] != 0 || values[start] < threshold {
+            continue;
+        }
+        next += 1;
+        stack.clear();
+        stack.push(start as u32);
+        labels[start] = next;
+        let mut c = Component {
+            count: 0,
+            weight: 0.0,
+            sum: Vector3::zeros(),
+            lo: [usize::MAX; 3],
+            hi: [0; 3],
+        };
+        while let Some(q) = stack.pop() {
+            let q = q as usize;
+            let (i, j, k) = (q % n, (q / n) % n, q / (n * n));
+            let w = values[q] as f64;
+            c.count += 1;
+            c.weight += w;
+            c.sum += Vector3::new(i as f64, j as f64, k as f64) * w;
+            for (a, x) in [i, j, k].into_iter().enumerate() {
+                c.lo[a] = c.lo[a].min(x);
+                c.hi[a] = c.hi[a].max(x);
+            }
+            for dk in -1i64..=1 {
+                for dj in -1i64..=1 {
+                    for di in -1i64..=1 {
+                        let (ni, nj, nk) = (i as i64 + di, j as i64 + dj, k as i64 + dk);
+                        if ni < 0
+                            || nj < 0
+                            || nk < 0
+                            || ni >= n as i64
+                            || nj >= n as i64
+                            || nk >= n as i64
+                        {
+                            continue;
+                        }
+                        let r = idx(ni as usize, nj as usize, nk as usize);
+                        if labels[r] == 0 && values[r] >= threshold {
+                            labels[r] = next;
+                            stack.push(r as u32);
+                        }
+                    }
+                }
+            }
+        }
+        f(c);
+    }
 }
 
 impl Locator {
@@ -106,6 +224,12 @@ impl Locator {
                 format!("{}; expected metres > 0", opts.box_edge),
             ));
         }
+        if opts.refine_res > 256 {
+            return Err(Error::arg(
+                "refine_res",
+                format!("{}; expected 0 (off) to 256", opts.refine_res),
+            ));
+        }
         if opts.max_res < 4 || opts.max_res > 512 {
             return Err(Error::arg(
                 "max_res",
@@ -131,6 +255,8 @@ impl Locator {
             slab,
             labels: vec![0; grid.len()],
             stack: Vec::with_capacity(1024),
+            fine: vec![0.0; opts.refine_res.pow(3)],
+            fine_labels: vec![0; opts.refine_res.pow(3)],
             up: rig.up().vector(),
         })
     }
@@ -150,101 +276,64 @@ impl Locator {
 
     /// Find the people seen by `mattes` (one per rig camera). Writes them into `out`,
     /// largest first, and returns how many there are.
+    ///
+    /// Each person is found in the coarse hull, then refined: the hull is rebuilt on
+    /// the person's own box at [`LocateOptions::refine_res`] voxels a side and the box
+    /// re-centred on the largest component there, so the centre does not depend on
+    /// where the coarse voxels happen to fall.
     pub fn find(&mut self, mattes: &[MatteView<'_>], out: &mut Vec<Subject>) -> Result<usize> {
         out.clear();
         self.builder
             .build_slab_into(&self.grid, mattes, &mut self.coarse, self.slab.clone())?;
-        let n = self.grid.res();
         let v = self.grid.voxel_size();
-        let voxel_volume = v * v * v;
-        let min_voxels = (self.opts.min_volume / voxel_volume).ceil().max(1.0) as usize;
-        self.labels.fill(0);
-        let mut next = 0u32;
-        let idx = |i: usize, j: usize, k: usize| (k * n + j) * n + i;
-        for start in 0..self.coarse.len() {
-            if self.labels[start] != 0 || self.coarse[start] < self.opts.threshold {
-                continue;
-            }
-            next += 1;
-            self.stack.clear();
-            self.stack.push(start as u32);
-            self.labels[start] = next;
-            let mut count = 0usize;
-            let mut weight = 0.0f64;
-            let mut sum = Vector3::zeros();
-            let mut lo = [usize::MAX; 3];
-            let mut hi = [0usize; 3];
-            while let Some(c) = self.stack.pop() {
-                let c = c as usize;
-                let (i, j, k) = (c % n, (c / n) % n, c / (n * n));
-                let w = self.coarse[c] as f64;
-                count += 1;
-                weight += w;
-                sum += Vector3::new(i as f64, j as f64, k as f64) * w;
-                for (a, x) in [i, j, k].into_iter().enumerate() {
-                    lo[a] = lo[a].min(x);
-                    hi[a] = hi[a].max(x);
+        let min_voxels = (self.opts.min_volume / (v * v * v)).ceil().max(1.0) as usize;
+        let grid = self.grid;
+        let up = self.up;
+        components(
+            &self.coarse,
+            grid.res(),
+            self.opts.threshold,
+            &mut self.labels,
+            &mut self.stack,
+            |c| {
+                if c.count >= min_voxels {
+                    out.push(c.subject(&grid, &up));
                 }
-                for dk in -1i64..=1 {
-                    for dj in -1i64..=1 {
-                        for di in -1i64..=1 {
-                            let (ni, nj, nk) = (i as i64 + di, j as i64 + dj, k as i64 + dk);
-                            if ni < 0
-                                || nj < 0
-                                || nk < 0
-                                || ni >= n as i64
-                                || nj >= n as i64
-                                || nk >= n as i64
-                            {
-                                continue;
-                            }
-                            let q = idx(ni as usize, nj as usize, nk as usize);
-                            if self.labels[q] == 0 && self.coarse[q] >= self.opts.threshold {
-                                self.labels[q] = next;
-                                self.stack.push(q as u32);
-                            }
-                        }
-                    }
-                }
-            }
-            if count < min_voxels {
-                continue;
-            }
-            let c = sum / weight;
-            let center = self
-                .grid
-                .grid_to_world(&self.grid.index_to_local(c.x, c.y, c.z));
-            // World bounds of the voxel box [lo - 0.5, hi + 0.5].
-            let mut min = [f64::INFINITY; 3];
-            let mut max = [f64::NEG_INFINITY; 3];
-            for corner in 0..8 {
-                let pick = |a: usize| {
-                    if corner >> a & 1 == 0 {
-                        lo[a] as f64 - 0.5
-                    } else {
-                        hi[a] as f64 + 0.5
-                    }
-                };
-                let p =
-                    self.grid
-                        .grid_to_world(&self.grid.index_to_local(pick(0), pick(1), pick(2)));
-                for a in 0..3 {
-                    min[a] = min[a].min(p[a]);
-                    max[a] = max[a].max(p[a]);
-                }
-            }
-            let bounds = Aabb { min, max };
-            let height = bounds.size().dot(&self.up.abs());
-            out.push(Subject {
-                center,
-                bounds,
-                height,
-                volume: count as f64 * voxel_volume,
-                voxels: count,
-            });
-        }
+            },
+        );
         out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
+        if self.opts.refine_res > 0 {
+            for s in out.iter_mut() {
+                self.refine(mattes, s)?;
+            }
+        }
         Ok(out.len())
+    }
+
+    /// Re-centre `s` on its hull at the refine resolution.
+    fn refine(&mut self, mattes: &[MatteView<'_>], s: &mut Subject) -> Result<()> {
+        let n = self.opts.refine_res;
+        let grid = Grid::new(s.center, self.opts.box_edge, n, *self.grid.rotation())?;
+        self.fine.resize(grid.len(), 0.0);
+        self.fine_labels.resize(grid.len(), 0);
+        self.builder.build_into(&grid, mattes, &mut self.fine)?;
+        let mut best: Option<Component> = None;
+        components(
+            &self.fine,
+            n,
+            self.opts.threshold,
+            &mut self.fine_labels,
+            &mut self.stack,
+            |c| {
+                if best.as_ref().is_none_or(|b| c.count > b.count) {
+                    best = Some(c);
+                }
+            },
+        );
+        if let Some(c) = best {
+            *s = c.subject(&grid, &self.up);
+        }
+        Ok(())
     }
 
     /// The box edge configured for subjects.
