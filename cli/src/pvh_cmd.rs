@@ -41,7 +41,7 @@ pub struct PvhArgs {
     #[arg(long, default_value = "{camera}")]
     background_pattern: String,
     /// Grid centre in world metres, `X,Y,Z`; found from the mattes if omitted.
-    #[arg(long, value_parser = parse_point)]
+    #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     center: Option<Point3<f64>>,
     /// Grid edge, metres.
     #[arg(long, default_value_t = 2.2)]

@@ -102,3 +102,144 @@ fn pvh_from_images_writes_npy_json_and_png() {
     assert!(!res.status.success());
     assert!(String::from_utf8_lossy(&res.stderr).contains("no person found"));
 }
+
+#[test]
+fn pvh_from_a_folder_of_mattes_and_calib_convert() {
+    let tmp = std::env::temp_dir().join(format!("pvhpose-cli-mattes-{}", std::process::id()));
+    let mattes = tmp.join("mattes");
+    std::fs::create_dir_all(&mattes).unwrap();
+    // A rig JSON from the Panoptic file, then mattes named after its cameras: a disc
+    // where the rig's centre projects, in every camera.
+    let calib = fixture("panoptic/calibration_150821_dance1_hd.json");
+    let rig_json = tmp.join("rig.json");
+    let out = pvhpose(&[
+        "calib",
+        "convert",
+        calib.to_str().unwrap(),
+        "--out",
+        rig_json.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rig = pvhpose::calib::load(&rig_json, &Default::default()).unwrap();
+    let centre = rig.look_at_point();
+    for cam in rig.cameras().iter().take(8) {
+        let small = cam.resized(0.125).unwrap();
+        let Some(c) = small.project(&centre) else {
+            continue;
+        };
+        let img = image::GrayImage::from_fn(small.width(), small.height(), |x, y| {
+            let d = ((x as f64 - c.x).powi(2) + (y as f64 - c.y).powi(2)).sqrt();
+            image::Luma([if d < 12.0 { 255 } else { 0 }])
+        });
+        img.save(mattes.join(format!("{}.png", cam.name())))
+            .unwrap();
+    }
+    let npy = tmp.join("pvh.npy");
+    let res = pvhpose(&[
+        "pvh",
+        "--calib",
+        rig_json.to_str().unwrap(),
+        "--mattes",
+        mattes.to_str().unwrap(),
+        "--center",
+        &format!("{},{},{}", centre.x, centre.y, centre.z),
+        "--edge",
+        "1.0",
+        "--res",
+        "16",
+        "--out",
+        npy.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&res.stdout);
+    assert!(
+        res.status.success(),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    assert!(stdout.contains("16^3 PVH from 8 cameras"), "{stdout}");
+    let vol: ndarray::Array3<f32> = ndarray_npy::read_npy(&npy).unwrap();
+    // The voxel at the centre is seen inside every disc.
+    assert!(
+        vol[[8, 8, 8]] > 0.5 || vol[[7, 7, 7]] > 0.5,
+        "{}",
+        vol[[8, 8, 8]]
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
+#[test]
+fn synth_writes_a_data_set_and_a_preview() {
+    let tmp = std::env::temp_dir().join(format!("pvhpose-cli-synth-{}", std::process::id()));
+    let mocap = fixture("mocap");
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        mocap.to_str().unwrap(),
+        "--rig",
+        "ring8",
+        "--split",
+        "test-unseen",
+        "--frames",
+        "6",
+        "--shard-size",
+        "4",
+        "--seed",
+        "9",
+        "--out",
+        tmp.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&res.stdout);
+    assert!(
+        res.status.success(),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    assert!(
+        stdout.contains("6 test-unseen samples on ring8 in 2 shards"),
+        "{stdout}"
+    );
+    assert!(tmp.join("shard-00001/input.npy").is_file());
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["samples"], 6);
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        mocap.to_str().unwrap(),
+        "--preview",
+        "--out",
+        tmp.to_str().unwrap(),
+    ]);
+    assert!(
+        res.status.success(),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let png = image::open(tmp.join("preview.png")).unwrap();
+    assert!(png.width() > 8 * 200 && png.height() > 4 * 200);
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        "/nonexistent",
+        "--out",
+        tmp.to_str().unwrap(),
+    ]);
+    assert!(
+        String::from_utf8_lossy(&res.stderr).contains("no motion-capture folder at /nonexistent")
+    );
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        mocap.to_str().unwrap(),
+        "--faults",
+        "mild",
+        "--out",
+        tmp.to_str().unwrap(),
+    ]);
+    assert!(String::from_utf8_lossy(&res.stderr).contains("unknown fault profile `mild`"));
+    let _ = std::fs::remove_dir_all(&tmp);
+}
