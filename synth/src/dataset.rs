@@ -156,7 +156,7 @@ fn write_manifest(
         "jitter_m": cfg.jitter,
         "placement_radius_m": cfg.placement_radius,
         "combine": format!("{:?}", cfg.combine),
-        "faults": serde_json::to_value(&cfg.faults).unwrap_or_default(),
+        "faults": serde_json::to_value(cfg.faults).unwrap_or_default(),
         "fault_bits": crate::faults::AppliedFaults::ALL.iter().map(|(b, n)| (n.to_string(), *b)).collect::<std::collections::BTreeMap<_, _>>(),
         "joints": pvhpose::skeleton::JOINTS,
         "joints_frame": "box frame: metres, origin at the box centre, axes = grid axes (z up)",
