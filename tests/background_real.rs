@@ -7,7 +7,7 @@
 //! marks 3.0-7.5% of its pixels foreground (the dancer, and in some views a person
 //! moving behind the open door at the back of the dome, which is a real change); the
 //! background elsewhere is exactly 0. Views 00_08 and 00_29 have a uniform green
-//! placeholder for frame 0, not a plate: their matte is 1 everywhere.
+//! stand-in image for frame 0, not a plate: their matte is 1 everywhere.
 
 use std::path::PathBuf;
 
@@ -22,7 +22,7 @@ const VIEWS: [&str; 29] = [
     "00_10", "00_11", "00_12", "00_13", "00_14", "00_15", "00_16", "00_17", "00_18", "00_19",
     "00_20", "00_21", "00_22", "00_24", "00_25", "00_26", "00_27", "00_28", "00_29",
 ];
-/// Views whose frame-0 file is a uniform placeholder instead of a clean plate.
+/// Views whose frame-0 file is a uniform stand-in image instead of a clean plate.
 const NO_PLATE: [&str; 2] = ["00_08", "00_29"];
 
 fn fixture(name: &str) -> PathBuf {

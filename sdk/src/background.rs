@@ -54,7 +54,7 @@
 //!
 //! The method needs a plate that shows the same scene as the image up to a global
 //! exposure change. A plate of another scene cannot be rescued: for example Panoptic
-//! 150821_dance1 views 00_08 and 00_29, whose frame 0 is a uniform green placeholder
+//! 150821_dance1 views 00_08 and 00_29, whose frame 0 is a uniform green stand-in image
 //! rather than an under-exposed plate, differ from the image in hue and saturation
 //! almost everywhere, so their matte is 1 almost everywhere, which a product-of-views
 //! visual hull treats as a view that carves nothing.
@@ -1061,7 +1061,7 @@ mod tests {
     }
 
     #[test]
-    fn placeholder_plate_floods_without_panicking() {
+    fn stand_in_plate_floods_without_panicking() {
         // A uniform green "no signal" frame as the plate (Panoptic 00_08 / 00_29).
         let plate_px: Vec<u8> = [0u8, 135, 0].repeat((W * H) as usize);
         let plate = CleanPlate::new("00_08", RgbImage::packed(&plate_px, W, H)).unwrap();

@@ -31,7 +31,7 @@ SCALE = 4
 QUALITY = 90
 DEFAULT_SOURCE = "/work/shared/data/multiview/panoptic_dance1"
 # Views known to be bad (see the data README): exposure changed between the two
-# frames (and their frame-0 file is a uniform placeholder), or calibration disagrees.
+# frames (and their frame-0 file is a uniform stand-in image), or calibration disagrees.
 EXPOSURE_BAD = ("00_08", "00_29")
 CALIBRATION_BAD = ("00_22", "00_27", "00_28")
 
@@ -79,7 +79,7 @@ licence. Cite the papers above in any publication that uses them.
 ## Known bad views
 
 - **00_08 and 00_29**: their frame-0 file is not an image of the dome but a uniform
-  placeholder (every pixel RGB (0, 135, 0), the same file for both cameras), so the
+  stand-in image (every pixel RGB (0, 135, 0), the same file for both cameras), so the
   whole image differs from frame 285 ("exposure changed"). There is no usable clean plate for
   these two views: background subtraction marks (almost) the whole image as foreground,
   which a product-of-views visual hull treats as a view that carves nothing.
