@@ -59,15 +59,15 @@ fn subtract(
 }
 
 fn mean_rows(m: &Matte, rows: std::ops::Range<u32>) -> f32 {
-    let w = m.width as usize;
-    let s = &m.data[rows.start as usize * w..rows.end as usize * w];
+    let w = m.width() as usize;
+    let s = &m.data()[rows.start as usize * w..rows.end as usize * w];
     s.iter().sum::<f32>() / s.len() as f32
 }
 
 /// Intersection over union of the pixels above 0.5.
 fn iou(a: &Matte, b: &Matte) -> f32 {
     let (mut i, mut u) = (0usize, 0usize);
-    for (&x, &y) in a.data.iter().zip(&b.data) {
+    for (&x, &y) in a.data().iter().zip(b.data()) {
         let (x, y) = (x > 0.5, y > 0.5);
         i += (x && y) as usize;
         u += (x || y) as usize;
@@ -86,20 +86,20 @@ fn good_views_give_a_clean_silhouette() {
     ];
     for (view, points) in cases {
         let (m, stats) = subtract(&mut sub, &plate(view), &frame(view));
-        assert_eq!((m.width, m.height), (480, 270));
+        assert_eq!((m.width(), m.height()), (480, 270));
         // The dome's exposure dropped by about 1% between the two frames.
         assert!(
             (0.97..=1.0).contains(&stats.exposure_gain),
             "{view}: {stats:?}"
         );
         for (x, y) in points {
-            let v = m.data[y * 480 + x];
+            let v = m.data()[y * 480 + x];
             assert!(v > 0.95, "{view}: matte at the dancer ({x}, {y}) is {v}");
         }
         // The dancer is in the lower two thirds; the top rows are wall.
         let top = mean_rows(&m, 0..40);
         assert!(top < 1e-3, "{view}: top rows mean {top}");
-        let above = m.data[..480 * 40].iter().filter(|&&v| v > 0.5).count();
+        let above = m.data()[..480 * 40].iter().filter(|&&v| v > 0.5).count();
         assert_eq!(above, 0, "{view}: foreground pixels in the top rows");
     }
 }
@@ -114,12 +114,12 @@ fn foreground_fraction_is_plausible_in_every_view_with_a_plate() {
             (0.02..=0.12).contains(&stats.foreground_fraction),
             "{view}: {stats:?}"
         );
-        let mean = m.data.iter().sum::<f32>() / m.data.len() as f32;
+        let mean = m.data().iter().sum::<f32>() / m.data().len() as f32;
         assert!((mean - stats.foreground_fraction).abs() < 1e-4, "{view}");
         // A view has no more than a few uncertain pixels: the matte is nearly binary.
-        let soft = m.data.iter().filter(|&&v| v > 0.1 && v < 0.9).count();
+        let soft = m.data().iter().filter(|&&v| v > 0.1 && v < 0.9).count();
         assert!(
-            soft < m.data.len() / 50,
+            soft < m.data().len() / 50,
             "{view}: {soft} pixels between 0.1 and 0.9"
         );
     }
@@ -187,7 +187,7 @@ fn views_without_a_plate_flood_but_do_not_fail() {
         assert_eq!(off, 0, "{view}: frame 0 is expected to be uniform green");
         let (m, stats) = subtract(&mut sub, &plate(view), &frame(view));
         assert!(stats.foreground_fraction > 0.95, "{view}: {stats:?}");
-        assert!(m.data.iter().all(|v| (0.0..=1.0).contains(v)), "{view}");
+        assert!(m.data().iter().all(|v| (0.0..=1.0).contains(v)), "{view}");
     }
 }
 

@@ -180,6 +180,22 @@ fn totalcapture_malformed() {
 }
 
 #[test]
+fn totalcapture_comments_and_cropped_bounds() {
+    let good = std::fs::read_to_string(data("totalcapture/calibration.cal")).unwrap();
+    let rig = parse_str(&format!("# written by hand\n\n{good}")).unwrap();
+    assert_eq!(rig.len(), 8);
+    // A crop starting at row 40, column 100 moves the principal point with it.
+    let cropped = good.replacen("0 1079 0 1919", "40 1079 100 1919", 1);
+    let c = parse_str(&cropped).unwrap();
+    let (a, b) = (rig.cameras()[0].intrinsics(), c.cameras()[0].intrinsics());
+    assert_eq!(
+        (c.cameras()[0].width(), c.cameras()[0].height()),
+        (1820, 1040)
+    );
+    assert_eq!((b.cx, b.cy), (a.cx - 100.0, a.cy - 40.0));
+}
+
+#[test]
 fn rig_json_round_trips_exactly() {
     let rig = calib::load(panoptic_path(), &LoadOptions::default()).unwrap();
     let text = calib::json::to_string(&rig);

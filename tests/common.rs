@@ -82,7 +82,7 @@ pub fn sphere_matte(cam: &Camera, center: &Point3<f64>, r: f64) -> Matte {
             let to_c = (center - eye).normalize();
             let ang = ray.direction.dot(&to_c).clamp(-1.0, 1.0).acos();
             let v = (0.5 + (half - ang) / pixel_angle).clamp(0.0, 1.0);
-            m.data[(y * cam.width() + x) as usize] = v as f32;
+            m.data_mut()[(y * cam.width() + x) as usize] = v as f32;
         }
     }
     m

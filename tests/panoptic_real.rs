@@ -57,7 +57,7 @@ fn scene() -> &'static Scene {
         // PVHPOSE_DUMP=DIR writes the mattes as PNGs, to look at them.
         if let Some(dir) = std::env::var_os("PVHPOSE_DUMP") {
             for (c, m) in cams.iter().zip(&mattes) {
-                let img = image::GrayImage::from_raw(m.width, m.height, m.to_u8()).unwrap();
+                let img = image::GrayImage::from_raw(m.width(), m.height(), m.to_u8()).unwrap();
                 img.save(std::path::Path::new(&dir).join(format!("{}.png", c.name())))
                     .unwrap();
             }
@@ -100,7 +100,7 @@ fn reprojection(s: &Scene, v: &Volume, ci: usize) -> (f64, f64) {
     let m = &s.mattes[ci];
     let g = v.grid;
     let n = g.res();
-    let (w, h) = (m.width as usize, m.height as usize);
+    let (w, h) = (m.width() as usize, m.height() as usize);
     let mut covered = vec![false; w * h];
     let (mut inside, mut total) = (0usize, 0usize);
     for k in 0..n {
@@ -121,7 +121,7 @@ fn reprojection(s: &Scene, v: &Volume, ci: usize) -> (f64, f64) {
                 let (cx, cy) = (px.x.round() as i64, px.y.round() as i64);
                 let reach = ((cy - r).max(0)..=(cy + r).min(h as i64 - 1)).any(|y| {
                     ((cx - r).max(0)..=(cx + r).min(w as i64 - 1))
-                        .any(|x| m.data[y as usize * w + x as usize] >= 0.5)
+                        .any(|x| m.data()[y as usize * w + x as usize] >= 0.5)
                 });
                 if reach {
                     inside += 1;
@@ -134,7 +134,7 @@ fn reprojection(s: &Scene, v: &Volume, ci: usize) -> (f64, f64) {
             }
         }
     }
-    let sil: Vec<usize> = (0..w * h).filter(|&p| m.data[p] >= 0.5).collect();
+    let sil: Vec<usize> = (0..w * h).filter(|&p| m.data()[p] >= 0.5).collect();
     let cov = sil.iter().filter(|&&p| covered[p]).count();
     (
         inside as f64 / total.max(1) as f64,

@@ -126,7 +126,7 @@ fn u8_and_f32_mattes_agree() {
     let u8_views: Vec<_> = bytes
         .iter()
         .zip(&mattes)
-        .map(|(b, m)| MatteView::u8(b, m.width, m.height, m.width as usize).unwrap())
+        .map(|(b, m)| MatteView::u8(b, m.width(), m.height(), m.width() as usize).unwrap())
         .collect();
     let g = grid(&rig, 32);
     let a = build(&rig, &f32_views, &g, Combine::Product);
@@ -146,7 +146,7 @@ fn u8_and_f32_mattes_agree() {
 fn robust_combination_survives_a_bad_view_that_product_does_not() {
     let (rig, mut mattes) = scene();
     // Camera 3's matte is empty (a dropped or mis-exposed view): it carves everything.
-    mattes[3].data.fill(0.0);
+    mattes[3].data_mut().fill(0.0);
     let views: Vec<_> = mattes.iter().map(|m| m.view()).collect();
     let g = grid(&rig, 32);
     let plain = build(&rig, &views, &g, Combine::Product);
@@ -247,7 +247,7 @@ fn bad_mattes_are_errors() {
     );
 
     // NaN where the sphere projects in camera 5.
-    mattes[5].data.iter_mut().for_each(|v| {
+    mattes[5].data_mut().iter_mut().for_each(|v| {
         if *v > 0.5 {
             *v = f32::NAN
         }

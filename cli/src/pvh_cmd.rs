@@ -86,9 +86,27 @@ pub fn parse_combine(s: &str) -> Result<Combine, String> {
     }
 }
 
+/// A matte read from a file (8-bit, borrowed as is) or made by background subtraction.
+pub enum Owned {
+    /// An 8-bit grey image, white = foreground.
+    Grey(image::GrayImage),
+    /// A soft matte.
+    Soft(Matte),
+}
+
+impl Owned {
+    /// Borrow as the SDK's view.
+    pub fn view(&self) -> pvhpose::Result<MatteView<'_>> {
+        match self {
+            Owned::Grey(g) => MatteView::u8(g.as_raw(), g.width(), g.height(), g.width() as usize),
+            Owned::Soft(m) => Ok(m.view()),
+        }
+    }
+}
+
 /// Mattes for the cameras that have files, and the rig of those cameras (each camera
 /// resized to its file's size when the files are scaled copies).
-pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Matte>)> {
+pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Owned>)> {
     let mut cams: Vec<Camera> = Vec::new();
     let mut mattes = Vec::new();
     if let Some(dir) = &args.mattes {
@@ -98,11 +116,7 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Matte>)> {
             };
             let g = images::grey(&path)?;
             let cam = fit_camera(cam, g.width(), g.height(), &path)?;
-            mattes.push(Matte {
-                width: g.width(),
-                height: g.height(),
-                data: g.as_raw().iter().map(|&v| v as f32 / 255.0).collect(),
-            });
+            mattes.push(Owned::Grey(g));
             cams.push(cam);
         }
     } else if let (Some(idir), Some(bdir)) = (&args.images, &args.background) {
@@ -129,7 +143,7 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Matte>)> {
                 RgbImage::packed(img.as_raw(), img.width(), img.height()),
             )?;
             cams.push(fit_camera(cam, img.width(), img.height(), &ipath)?);
-            mattes.push(m);
+            mattes.push(Owned::Soft(m));
         }
     } else {
         return Err("give --mattes DIR, or --images DIR with --background DIR"
@@ -144,7 +158,11 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Matte>)> {
         )
         .into());
     }
-    Ok((Rig::new(cams, UpAxis::Declared(rig.up()))?, mattes))
+    let mut used = Rig::new(cams, UpAxis::Declared(rig.up()))?;
+    if let Some(v) = rig.declared_capture_volume() {
+        used = used.with_capture_volume(v)?;
+    }
+    Ok((used, mattes))
 }
 
 /// The camera for an image of `w x h`: itself, or resized if the image is a scaled copy.
@@ -168,6 +186,13 @@ fn fit_camera(cam: &Camera, w: u32, h: u32, path: &Path) -> CliResult<Camera> {
 }
 
 pub fn run(args: PvhArgs) -> CliResult {
+    if args.out.extension().and_then(|e| e.to_str()) != Some("npy") {
+        return Err(format!(
+            "--out {}: expected a file name ending in .npy (the .json and .png are written beside it)",
+            args.out.display()
+        )
+        .into());
+    }
     let load = LoadArgs {
         file: args.calib.clone(),
         up: args.up,
@@ -176,10 +201,21 @@ pub fn run(args: PvhArgs) -> CliResult {
     };
     let full = load.load()?;
     let (rig, mattes) = load_mattes(&full, &args)?;
-    let views: Vec<MatteView> = mattes.iter().map(|m| m.view()).collect();
+    let views = mattes
+        .iter()
+        .map(Owned::view)
+        .collect::<pvhpose::Result<Vec<_>>>()?;
+    if args.min_views > rig.len() {
+        return Err(format!(
+            "--min-views {} but only {} cameras have files; lower --min-views",
+            args.min_views,
+            rig.len()
+        )
+        .into());
+    }
     let opts = PvhOptions {
         combine: args.combine,
-        min_views: args.min_views.min(rig.len()),
+        min_views: args.min_views,
         threads: 2,
     };
     let builder = PvhBuilder::new(&rig, opts)?;

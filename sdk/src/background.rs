@@ -525,7 +525,7 @@ impl BackgroundSubtractor {
         // Check before allocating the output, so that a bad image gives its own error.
         image.check(&plate.camera, "image")?;
         let mut matte = Matte::zeros(plate.width, plate.height);
-        let stats = self.subtract(plate, image, &mut matte.data)?;
+        let stats = self.subtract(plate, image, matte.data_mut())?;
         Ok((matte, stats))
     }
 
@@ -971,9 +971,9 @@ mod tests {
         let (m, _) = sub
             .subtract_matte(&plate, RgbImage::new(&i, W, H, stride))
             .unwrap();
-        assert_eq!(m.width, W);
-        assert_eq!(m.height, H);
-        assert_eq!(m.data, packed);
+        assert_eq!(m.width(), W);
+        assert_eq!(m.height(), H);
+        assert_eq!(m.data(), &packed[..]);
     }
 
     #[test]
@@ -1032,7 +1032,7 @@ mod tests {
                     let inside = (x - 1).abs() <= r && y <= r;
                     let mean = if inside { d / (nx * ny) as f32 } else { 0.0 };
                     let want = smoothstep(mean);
-                    let got = m.data[(y * w as i64 + x) as usize];
+                    let got = m.data()[(y * w as i64 + x) as usize];
                     assert!(
                         (got - want).abs() < 1e-6,
                         "r {r} ({x}, {y}): {got} vs {want}"
@@ -1055,7 +1055,11 @@ mod tests {
             let (m, stats) = sub
                 .subtract_matte(&plate, RgbImage::packed(&px, w, h))
                 .unwrap();
-            assert!(m.data.iter().all(|&v| v == 0.0), "{w}x{h}: {:?}", m.data);
+            assert!(
+                m.data().iter().all(|&v| v == 0.0),
+                "{w}x{h}: {:?}",
+                m.data()
+            );
             assert_eq!(stats.foreground_fraction, 0.0);
         }
     }
@@ -1071,7 +1075,7 @@ mod tests {
             .subtract_matte(&plate, RgbImage::packed(&img, W, H))
             .unwrap();
         assert!(stats.foreground_fraction > 0.9, "{stats:?}");
-        assert!(m.data.iter().all(|v| (0.0..=1.0).contains(v)));
+        assert!(m.data().iter().all(|v| (0.0..=1.0).contains(v)));
     }
 
     #[test]

@@ -82,6 +82,8 @@ pub struct Locator {
     stack: Vec<u32>,
     fine: Vec<f32>,
     fine_labels: Vec<u32>,
+    /// Whether each coarse voxel's centre lies inside the capture volume.
+    inside: Vec<bool>,
     up: Vector3<f64>,
 }
 
@@ -247,7 +249,16 @@ impl Locator {
         let skip =
             (((edge - height) / 2.0 / grid.voxel_size()).floor().max(0.0) as usize).min(res / 2);
         let slab = skip..res - skip;
+        let mut inside = Vec::with_capacity(grid.len());
+        for k in 0..res {
+            for j in 0..res {
+                for i in 0..res {
+                    inside.push(vol.contains(&grid.voxel_center(i, j, k)));
+                }
+            }
+        }
         Ok(Locator {
+            inside,
             builder,
             grid,
             opts,
@@ -285,6 +296,13 @@ impl Locator {
         out.clear();
         self.builder
             .build_slab_into(&self.grid, mattes, &mut self.coarse, self.slab.clone())?;
+        // The search cube is as wide as the volume's widest side: nothing outside the
+        // capture volume itself counts.
+        for (c, inside) in self.coarse.iter_mut().zip(&self.inside) {
+            if !inside {
+                *c = 0.0;
+            }
+        }
         let v = self.grid.voxel_size();
         let min_voxels = (self.opts.min_volume / (v * v * v)).ceil().max(1.0) as usize;
         let grid = self.grid;
@@ -301,12 +319,27 @@ impl Locator {
                 }
             },
         );
-        out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
         if self.opts.refine_res > 0 {
             for s in out.iter_mut() {
                 self.refine(mattes, s)?;
             }
+            // Two coarse pieces of one person (or two people closer than half a box)
+            // can refine onto the same hull: keep the larger of any such pair.
+            out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
+            let half = 0.5 * self.opts.box_edge;
+            let mut kept = 0;
+            for i in 0..out.len() {
+                if out[..kept]
+                    .iter()
+                    .all(|k| (k.center - out[i].center).norm() >= half)
+                {
+                    out.swap(kept, i);
+                    kept += 1;
+                }
+            }
+            out.truncate(kept);
         }
+        out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
         Ok(out.len())
     }
 

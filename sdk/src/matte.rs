@@ -175,14 +175,17 @@ impl<'a> MatteView<'a> {
         Ok(())
     }
 
-    /// The probability at pixel (x, y), which must be inside the image.
+    /// The probability at pixel (x, y), `None` outside the image.
     #[inline]
-    pub fn get(&self, x: u32, y: u32) -> f32 {
+    pub fn get(&self, x: u32, y: u32) -> Option<f32> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
         let i = y as usize * self.stride + x as usize;
-        match self.data {
+        Some(match self.data {
             Data::U8(d) => d[i] as f32 * (1.0 / 255.0),
             Data::F32(d) => d[i],
-        }
+        })
     }
 
     /// Bilinear sample at a sub-pixel position (pixel centres at integers). Positions
@@ -202,17 +205,55 @@ impl<'a> MatteView<'a> {
 }
 
 /// An owned matte (f32, tightly packed), e.g. the output of background subtraction.
+/// Its buffer always holds exactly `width * height` values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Matte {
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-    /// Row-major probabilities in [0, 1], `width * height` of them.
-    pub data: Vec<f32>,
+    width: u32,
+    height: u32,
+    data: Vec<f32>,
 }
 
 impl Matte {
+    /// Wrap row-major probabilities; `data` must hold exactly `width * height` values.
+    pub fn new(width: u32, height: u32, data: Vec<f32>) -> Result<Matte> {
+        check_dims(data.len(), width, height, width as usize)?;
+        if data.len() != width as usize * height as usize {
+            return Err(Error::arg(
+                "matte",
+                format!(
+                    "{} values for {width}x{height} pixels; expected exactly {}",
+                    data.len(),
+                    width as usize * height as usize
+                ),
+            ));
+        }
+        Ok(Matte {
+            width,
+            height,
+            data,
+        })
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// Row-major probabilities.
+    pub fn data(&self) -> &[f32] {
+        &self.data
+    }
+
+    /// Row-major probabilities, writable (the length is fixed).
+    pub fn data_mut(&mut self) -> &mut [f32] {
+        &mut self.data
+    }
+
     /// An all-background matte.
     pub fn zeros(width: u32, height: u32) -> Matte {
         Matte {
@@ -250,7 +291,8 @@ mod tests {
         // 3x2 image in a stride-4 buffer; the padding byte must never be read.
         let buf = [0u8, 255, 0, 77, 255, 255, 255, 77];
         let m = MatteView::u8(&buf, 3, 2, 4).unwrap();
-        assert_eq!(m.get(1, 0), 1.0);
+        assert_eq!(m.get(1, 0), Some(1.0));
+        assert_eq!(m.get(3, 0), None, "the padding is not part of the image");
         assert!((m.sample(0.5, 0.0) - 0.5).abs() < 1e-6);
         assert!((m.sample(0.0, 0.5) - 0.5).abs() < 1e-6);
         assert!((m.sample(2.0, 0.0)).abs() < 1e-6);
@@ -258,6 +300,23 @@ mod tests {
             (m.sample(9.0, 9.0) - 1.0).abs() < 1e-6,
             "clamped to the corner"
         );
+    }
+
+    #[test]
+    fn owned_mattes_hold_exactly_their_pixels() {
+        let e = Matte::new(4, 3, vec![0.0; 11]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid `matte`: buffer of 11 pixels is too small for 4x3 with stride 4; expected at least 12"
+        );
+        let e = Matte::new(4, 3, vec![0.0; 13]).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("13 values for 4x3 pixels; expected exactly 12"),
+            "{e}"
+        );
+        let m = Matte::new(4, 3, vec![0.5; 12]).unwrap();
+        assert_eq!(m.view().sample(1.5, 1.5), 0.5);
     }
 
     #[test]

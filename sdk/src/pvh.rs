@@ -18,7 +18,8 @@
 //!
 //! **Robust combination.** Real rigs have bad views: a mis-calibrated camera, a matte
 //! ruined by an exposure change. [`Combine::Robust`] drops, per voxel, the `tolerate`
-//! lowest per-view probabilities before taking the product, so up to `tolerate` cameras
+//! lowest per-view probabilities before taking the product (keeping at least
+//! [`PvhOptions::min_views`] views), so up to `tolerate` cameras
 //! that disagree with the rest cannot carve the body away (at the price of a hull that
 //! is `tolerate` views looser).
 
@@ -52,8 +53,9 @@ pub enum Combine {
 pub struct PvhOptions {
     /// How views are combined.
     pub combine: Combine,
-    /// A voxel seen by fewer cameras than this (after robust dropping) is empty. One
-    /// camera alone only says that a voxel lies on a foreground ray, so the default is 2.
+    /// A voxel seen by fewer cameras than this is empty, and robust dropping never
+    /// leaves fewer views than this in the product. One camera alone only says that a
+    /// voxel lies on a foreground ray, so the default is 2.
     pub min_views: usize,
     /// Worker threads: 1 runs on the caller's thread; more run on rayon's current pool
     /// (install a pool with that many threads around the call to bound it).
@@ -308,8 +310,9 @@ impl PvhBuilder {
                 ),
             ));
         }
-        // First camera (index + 1) whose f32 matte gave a value outside [0, 1].
-        let bad = AtomicUsize::new(0);
+        // Lowest camera index whose f32 matte gave a value outside [0, 1] (usize::MAX:
+        // none), the same whatever the order rows finish in.
+        let bad = AtomicUsize::new(usize::MAX);
         let row = |scratch: &mut RowScratch, (row_index, chunk): (usize, &mut [f32])| {
             let j = row_index % n;
             let k = row_index / n;
@@ -318,7 +321,7 @@ impl PvhBuilder {
                 return;
             }
             if let Some(cam) = self.process_row(grid, mattes, j, k, chunk, scratch) {
-                let _ = bad.compare_exchange(0, cam + 1, Ordering::Relaxed, Ordering::Relaxed);
+                bad.fetch_min(cam, Ordering::Relaxed);
             }
         };
         if self.opts.threads <= 1 || n < 4 {
@@ -334,9 +337,9 @@ impl PvhBuilder {
                 .for_each_init(RowScratch::new, row);
         }
         match bad.load(Ordering::Relaxed) {
-            0 => Ok(()),
+            usize::MAX => Ok(()),
             c => Err(Error::InvalidMatte {
-                camera: self.cameras[c - 1].name().to_owned(),
+                camera: self.cameras[c].name().to_owned(),
                 problem: "holds values outside [0, 1] (NaN or out of range); expected \
                           foreground probabilities"
                     .into(),
@@ -374,7 +377,7 @@ impl PvhBuilder {
                         bad.get_or_insert(ci);
                     }
                 }
-                let min = self.opts.min_views as u16;
+                let min = self.opts.min_views as u32;
                 for (o, v) in out.iter_mut().zip(views.iter()) {
                     if *v < min {
                         *o = 0.0;
@@ -420,6 +423,7 @@ impl PvhBuilder {
                     for &v in &lows[i][drop.min(kept)..kept] {
                         out[i] *= v;
                     }
+                    out[i] = flush(out[i]);
                 }
             }
         }
@@ -429,7 +433,7 @@ impl PvhBuilder {
 
 /// Per-row working memory, reused across the rows one worker processes.
 struct RowScratch {
-    views: [u16; MAX_RES],
+    views: [u32; MAX_RES],
     lows: [[f32; MAX_TOLERATE]; MAX_RES],
     nlow: [u8; MAX_RES],
 }

@@ -95,6 +95,28 @@ pub struct PosedCapsules {
     pub ellipsoids: Vec<Ellipsoid>,
 }
 
+/// The voxel index box covering the grid-frame box `lo..hi`, clipped to the grid;
+/// `None` when they do not overlap.
+fn voxel_range(
+    grid: &Grid,
+    lo: &Point3<f64>,
+    hi: &Point3<f64>,
+) -> Option<([usize; 3], [usize; 3])> {
+    let n = grid.res() as f64;
+    let a = grid.local_to_index(lo);
+    let b = grid.local_to_index(hi);
+    let mut out = ([0usize; 3], [0usize; 3]);
+    for ax in 0..3 {
+        let (l, h) = (a[ax].floor(), b[ax].ceil());
+        if h < 0.0 || l > n - 1.0 {
+            return None;
+        }
+        out.0[ax] = l.max(0.0) as usize;
+        out.1[ax] = h.min(n - 1.0) as usize;
+    }
+    Some(out)
+}
+
 /// An orthonormal frame whose third axis is `up` and first axis is as close as possible
 /// to `side`; `None` when they are (nearly) parallel or degenerate.
 fn frame(up: Vector3<f64>, side: Vector3<f64>) -> Option<Matrix3<f64>> {
@@ -201,24 +223,11 @@ impl PosedBody for PosedCapsules {
             // Voxel index range of the capsule's bounding box (in the grid frame).
             let a = grid.world_to_grid(&cap.a);
             let b = grid.world_to_grid(&cap.b);
-            let mut lo = [0usize; 3];
-            let mut hi = [0usize; 3];
-            let mut empty = false;
-            // Continuous voxel index of a grid-frame coordinate (the same on every axis).
-            let index = |x: f64| x / v + n as f64 * 0.5 - 0.5;
-            for ax in 0..3 {
-                let il = index(a[ax].min(b[ax]) - cap.radius - v).floor();
-                let ih = index(a[ax].max(b[ax]) + cap.radius + v).ceil();
-                if ih < 0.0 || il > (n - 1) as f64 {
-                    empty = true;
-                    break;
-                }
-                lo[ax] = il.max(0.0) as usize;
-                hi[ax] = (ih as usize).min(n - 1);
-            }
-            if empty {
+            let lo_p = Point3::from(a.coords.inf(&b.coords).add_scalar(-cap.radius - v));
+            let hi_p = Point3::from(a.coords.sup(&b.coords).add_scalar(cap.radius + v));
+            let Some((lo, hi)) = voxel_range(grid, &lo_p, &hi_p) else {
                 continue;
-            }
+            };
             let local = Capsule {
                 a,
                 b,
@@ -241,13 +250,13 @@ impl PosedBody for PosedCapsules {
         for e in &self.ellipsoids {
             let c = grid.world_to_grid(&e.center);
             let reach = e.reach() + v;
-            let index = |x: f64| x / v + n as f64 * 0.5 - 0.5;
-            let lo: Vec<usize> = (0..3)
-                .map(|a| index(c[a] - reach).floor().clamp(0.0, (n - 1) as f64) as usize)
-                .collect();
-            let hi: Vec<usize> = (0..3)
-                .map(|a| index(c[a] + reach).ceil().clamp(0.0, (n - 1) as f64) as usize)
-                .collect();
+            let Some((lo, hi)) = voxel_range(
+                grid,
+                &Point3::from(c.coords.add_scalar(-reach)),
+                &Point3::from(c.coords.add_scalar(reach)),
+            ) else {
+                continue;
+            };
             let local = Ellipsoid {
                 center: c,
                 axes: grid.rotation().inverse().matrix() * e.axes,

@@ -502,6 +502,16 @@ impl Bvh {
             }
         };
 
+        if num_channels == 0 && num_frames > 0 {
+            return Err(Error::syntax(
+                name,
+                tl,
+                format!(
+                    "`Frames: {num_frames}` but the HIERARCHY declares no CHANNELS; expected \
+                     at least the root's channels"
+                ),
+            ));
+        }
         let mut values = Vec::with_capacity(
             num_frames
                 .saturating_mul(num_channels)

@@ -82,13 +82,13 @@ pub fn generate(
     opts: &DatasetOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Summary> {
-    if opts.frames == 0 || opts.shard_size == 0 {
+    if opts.frames == 0 {
+        return Err(Error::arg("frames", "0 samples; expected at least 1"));
+    }
+    if opts.shard_size == 0 {
         return Err(Error::arg(
-            "frames",
-            format!(
-                "{} samples in shards of {}; expected both at least 1",
-                opts.frames, opts.shard_size
-            ),
+            "shard_size",
+            "0 samples per shard; expected at least 1",
         ));
     }
     let rig = rigs::preset(&opts.rig)?;
@@ -152,7 +152,7 @@ fn write_manifest(
         "input_res": cfg.input_res,
         "truth_res": cfg.truth_res,
         "edge_m": cfg.edge,
-        "box": "centred on the SDK's subject finder's centroid (pvhpose::locate) plus uniform jitter",
+        "box": "centred where the SDK's subject finder (pvhpose::locate, refined) puts the person: occupancy centroid across the up axis, middle of the hull's extent along it; on the body's bounds when not located; plus uniform jitter",
         "jitter_m": cfg.jitter,
         "placement_radius_m": cfg.placement_radius,
         "combine": format!("{:?}", cfg.combine),

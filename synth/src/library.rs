@@ -16,7 +16,8 @@
 //! | CMU | 01_01, 05_20, 60_01, 131_01, 131_02, pirouette | - | 60_05, 131_03 | actors 61 and 94 |
 //! | DeepMimic | the rest | `jog` | - | `dance_b`, `spinkick`, `zombie_walk` |
 //!
-//! Actions are numbered in alphabetical order from 0 within each dataset.
+//! Bandai-Namco 2's actions are numbered in alphabetical order from 0 over its ten actions
+//! ([`BANDAI2_ACTIONS`]), whatever subset of the files is present.
 
 use std::path::{Path, PathBuf};
 
@@ -155,6 +156,20 @@ fn identify(rel: &Path) -> Option<Clip> {
         }
         // CMU: `SS_TT` (subject, trial), possibly with a prefix or a suffix.
         let parts: Vec<&str> = stem.split('_').collect();
+        // Trial numbers may carry a suffix (`05_20-mb`): keep their leading digits.
+        let digits = |t: &str| -> String { t.chars().take_while(|c| c.is_ascii_digit()).collect() };
+        let parts: Vec<String> = parts.iter().map(|p| p.to_string()).collect();
+        let parts: Vec<String> = parts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                if i > 0 && parts[i - 1].chars().all(|c| c.is_ascii_digit()) {
+                    digits(p)
+                } else {
+                    p.clone()
+                }
+            })
+            .collect();
         if let Some(w) = parts.windows(2).find(|w| {
             (1..=3).contains(&w[0].len())
                 && w[1].len() == 2
@@ -257,7 +272,9 @@ pub fn catalogue(root: &Path) -> Result<Vec<Clip>> {
         for e in entries {
             let e = e.map_err(|e| Error::io(&dir, e))?;
             let p = e.path();
-            if p.is_dir() {
+            // file_type does not follow symbolic links, so a link loop cannot trap us.
+            let is_dir = e.file_type().map(|t| t.is_dir()).unwrap_or(false);
+            if is_dir {
                 stack.push(p);
             } else if let Ok(rel) = p.strip_prefix(root) {
                 files.push(rel.to_path_buf());
@@ -281,7 +298,8 @@ pub fn catalogue(root: &Path) -> Result<Vec<Clip>> {
 }
 
 /// Load a clip's motion onto the canonical skeleton. DeepMimic clips need the
-/// character file, found beside them or anywhere under `root`.
+/// character file (`humanoid3d_character.txt`, or the repository copy's
+/// `deepmimic_humanoid3d_character.txt`), found beside the clip or one folder up.
 pub fn load(root: &Path, clip: &Clip) -> Result<Motion26> {
     let path = root.join(&clip.path);
     if clip.dataset == "deepmimic" {
@@ -334,6 +352,13 @@ mod tests {
             (c.actor.as_str(), c.action.as_str(), c.take),
             ("cmu61", "61_05", 5)
         );
+        let c = id("cmu/CreativeInquiry/05_20-mb.bvh");
+        assert_eq!(
+            (c.actor.as_str(), c.action.as_str(), c.take),
+            ("cmu05", "05_20", 20)
+        );
+        let c = id("cmu_ci_05_20-mb_60f.bvh");
+        assert_eq!(c.action, "05_20");
         let c = id("cmu_ci_pirouette_daz_60f.bvh");
         assert_eq!(c.actor, "cmu-pirouette");
         let c = id("deepmimic/motions/humanoid3d_backflip.txt");

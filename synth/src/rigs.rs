@@ -6,7 +6,7 @@
 //! | `ring8` | 8 | a 360-degree ring, radius 4.5 m, heights 2.2-2.5 m, aimed at 1.0 m above the centre (TotalCapture-like: 8 HD cameras round an 8x4 m floor) | 1920x1080, 70 deg horizontal field of view, mild barrel distortion |
 //! | `h36m4` | 4 | the corners of a 7 x 6 m room, 1.6-1.9 m high, aimed at 0.9 m above the centre (Human3.6M-like) | 1000x1000, 47 deg |
 //! | `arc6` | 6 | a 120-degree arc, radius 16 m from the centre of a 10 x 10 m volume, 3 m high (the paper's outdoor set: subjects tens of pixels tall) | 1280x720, 60 deg |
-//! | `panoptic` | 31 | the real CMU Panoptic Studio dome (sequence 150821_dance1, HD cameras 00_00-00_30), turned z-up with its floor at z = 0 | 1920x1080 |
+//! | `panoptic` | 30 | the real CMU Panoptic Studio dome (sequence 150821_dance1, HD cameras 00_00-00_30 without 00_23, which has no images), turned z-up with its floor at z = 0 | 1920x1080 |
 
 use nalgebra::{Matrix3, Point3, Rotation3, Vector3};
 use pvhpose::calib::{self, LoadOptions};

@@ -32,7 +32,7 @@ pub struct SampleConfig {
     pub edge: f64,
     /// Input PVH resolution.
     pub input_res: usize,
-    /// Truth resolutions (64 and/or 128).
+    /// Truth resolutions, among 32, 64 and 128.
     pub truth_res: Vec<usize>,
     /// Segmentation faults.
     pub faults: FaultProfile,
@@ -45,6 +45,52 @@ pub struct SampleConfig {
     /// by default: a single camera with a hole or a missing limb then cannot cut the
     /// person apart (with the plain product, 3 % of realistic samples were not found).
     pub combine: Combine,
+}
+
+impl SampleConfig {
+    /// Check every field: a bad value fails here, once, not on every sample.
+    pub fn validate(&self) -> Result<()> {
+        let finite_pos = |name: &'static str, v: f64, lo: f64, hi: f64| {
+            if v.is_finite() && v > lo && v <= hi {
+                Ok(())
+            } else {
+                Err(Error::arg(
+                    name,
+                    format!("{v}; expected a number in ({lo}, {hi}]"),
+                ))
+            }
+        };
+        finite_pos("matte_scale", self.matte_scale, 0.0, 4.0)?;
+        finite_pos("edge", self.edge, 0.0, 100.0)?;
+        if !(self.placement_radius.is_finite() && (0.0..=100.0).contains(&self.placement_radius)) {
+            return Err(Error::arg(
+                "placement_radius",
+                format!("{}; expected metres in [0, 100]", self.placement_radius),
+            ));
+        }
+        if !(self.jitter.is_finite() && self.jitter >= 0.0 && self.jitter < self.edge / 2.0) {
+            return Err(Error::arg(
+                "jitter",
+                format!("{}; expected metres in [0, edge / 2)", self.jitter),
+            ));
+        }
+        if !(4..=256).contains(&self.input_res) {
+            return Err(Error::arg(
+                "input_res",
+                format!("{}; expected 4..=256 voxels a side", self.input_res),
+            ));
+        }
+        if self.truth_res.is_empty() || self.truth_res.iter().any(|r| ![32, 64, 128].contains(r)) {
+            return Err(Error::arg(
+                "truth_res",
+                format!(
+                    "{:?}; expected resolutions among 32, 64, 128",
+                    self.truth_res
+                ),
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Default for SampleConfig {
@@ -166,23 +212,25 @@ impl Generator {
         seed: u64,
         config: SampleConfig,
     ) -> Result<Generator> {
+        if rig.up() != pvhpose::Axis::PosZ {
+            return Err(Error::arg(
+                "rig",
+                format!(
+                    "up is {}; the data engine places subjects on a z-up floor at z = 0 \
+                     (expected a rig whose up is +z, like the presets)",
+                    rig.up()
+                ),
+            ));
+        }
+        config.validate()?;
         let clips: Vec<PreparedClip> = clips
             .into_iter()
-            .filter(|c| c.clip.split == split)
+            .filter(|c| c.clip.split == split && !c.frames.is_empty())
             .collect();
         if clips.is_empty() {
             return Err(Error::arg(
                 "split",
                 format!("no clip of the library belongs to `{}`", split.name()),
-            ));
-        }
-        if config.truth_res.iter().any(|r| ![32, 64, 128].contains(r)) {
-            return Err(Error::arg(
-                "truth_res",
-                format!(
-                    "{:?}; expected resolutions among 32, 64, 128",
-                    config.truth_res
-                ),
             ));
         }
         let rig = rig.resized(config.matte_scale)?;
@@ -264,6 +312,18 @@ impl Generator {
 
     /// Make sample `index`. Depends only on (seed, split, index).
     pub fn make(&self, index: u64, scratch: &mut Scratch, keep_mattes: bool) -> Result<Sample> {
+        let sizes_fit = scratch.mattes.len() == self.rig.len()
+            && scratch
+                .mattes
+                .iter()
+                .zip(self.rig.cameras())
+                .all(|(m, c)| m.len() == c.width() as usize * c.height() as usize);
+        if !sizes_fit {
+            return Err(Error::arg(
+                "scratch",
+                "made by another generator; expected one from this generator's scratch()",
+            ));
+        }
         let mut rng = rng_for(self.seed, &[self.split.id(), index]);
         let (ci, fi) = self.weights[rng.random_range(0..self.weights.len())];
         let subject = &self.subjects[rng.random_range(0..self.subjects.len())];

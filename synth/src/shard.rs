@@ -5,7 +5,7 @@
 //!
 //! | file | dtype, shape | what |
 //! |---|---|---|
-//! | `input.npy` | uint8 (S, 32, 32, 32) | input PVH, occupancy x 255, `[z][y][x]` |
+//! | `input.npy` | uint8 (S, n, n, n) | input PVH (n = the manifest's `input_res`, 32 by default), occupancy x 255, `[z][y][x]` |
 //! | `truth64_offsets.npy` | int64 (S + 1,) | sample `i`'s non-zero voxels are entries `o[i]..o[i+1]` of the two files below |
 //! | `truth64_index.npy` | uint32 (nnz,) | flat `[z][y][x]` index of each non-zero truth voxel |
 //! | `truth64_value.npy` | uint8 (nnz,) | its occupancy x 255 |
@@ -108,6 +108,12 @@ fn write_contents(dir: &Path, samples: &[Sample], truth_res: &[usize]) -> Result
                 .truth
                 .get(t)
                 .ok_or_else(|| Error::arg("samples", "a sample without truth"))?;
+            if vol.len() != res * res * res {
+                return Err(Error::arg(
+                    "samples",
+                    format!("a truth volume of {} voxels; expected {res}^3", vol.len()),
+                ));
+            }
             for (ix, v) in vol.iter().enumerate() {
                 let q = q8(*v);
                 if q > 0 {
@@ -161,11 +167,17 @@ fn write_contents(dir: &Path, samples: &[Sample], truth_res: &[usize]) -> Result
         &Array1::from_iter(samples.iter().map(|x| x.located as u8)),
     )?;
     let cams = first.faults.len();
+    if samples.iter().any(|x| x.faults.len() != cams) {
+        return Err(Error::arg(
+            "samples",
+            "samples of different camera counts in one shard",
+        ));
+    }
     write(
         dir,
         "faults.npy",
         &Array2::from_shape_fn((s, cams), |(i, c)| {
-            samples[i].faults.get(c).copied().unwrap_or(0)
+            samples[i].faults.get(c).copied().unwrap_or_default()
         }),
     )?;
     Ok(())

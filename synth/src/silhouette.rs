@@ -63,11 +63,11 @@ impl Ellipsoid {
             .sqrt()
     }
 
-    /// Approximate signed distance to the surface (exact for a sphere; scaled by the
-    /// smallest semi-axis otherwise, which errs towards sharper edges).
+    /// Approximate signed distance to the surface: the first-order estimate
+    /// `(L - 1) / |grad L|` of the normalised radius `L` (exact for a sphere, and within
+    /// a few per cent near the surface of the moderately elongated ellipsoids used here).
     pub fn signed_distance(&self, p: &Point3<f64>) -> f64 {
-        let rmin = self.radii.iter().cloned().fold(f64::INFINITY, f64::min);
-        (self.level(p) - 1.0) * rmin
+        first_order_distance(&(self.axes.transpose() * (p - self.center)), &self.radii)
     }
 
     /// A bounding radius.
@@ -76,8 +76,26 @@ impl Ellipsoid {
     }
 }
 
+/// `(L - 1) / |grad L|` for a point `q` in an ellipsoid's own axes.
+fn first_order_distance(q: &Vector3<f64>, radii: &[f64; 3]) -> f64 {
+    let l = (0..3)
+        .map(|i| (q[i] / radii[i]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let g = (0..3)
+        .map(|i| (q[i] / (radii[i] * radii[i])).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    if l <= 1e-12 || g <= 1e-300 {
+        // At the centre: as deep as the smallest semi-axis.
+        return -radii.iter().cloned().fold(f64::INFINITY, f64::min);
+    }
+    (l - 1.0) / (g / l)
+}
+
 /// Per-camera table of undistorted ray directions in camera coordinates, one per pixel
-/// centre, `(x, y, 1)` scaled to unit length.
+/// centre, `(x, y, 1)` scaled to unit length; NaN where the lens model cannot be
+/// inverted (such pixels are never covered).
 #[derive(Clone, Debug)]
 pub struct RayTable {
     width: u32,
@@ -92,10 +110,12 @@ impl RayTable {
         let mut dirs = Vec::with_capacity(w as usize * h as usize);
         for y in 0..h {
             for x in 0..w {
-                let d = cam.pixel_to_normalized(Point2::new(x as f64, y as f64));
-                let n = cam.distortion().remove(d).unwrap_or(d);
-                let v = Vector3::new(n.x, n.y, 1.0).normalize();
-                dirs.push([v.x as f32, v.y as f32, v.z as f32]);
+                // Pixels where the lens cannot be inverted see nothing (NaN).
+                let d = match cam.pixel_to_ray(Point2::new(x as f64, y as f64)) {
+                    Some(ray) => cam.rotation() * ray.direction.into_inner(),
+                    None => Vector3::repeat(f64::NAN),
+                };
+                dirs.push([d.x as f32, d.y as f32, d.z as f32]);
             }
         }
         RayTable {
@@ -205,6 +225,9 @@ pub fn render(cam: &Camera, rays: &RayTable, capsules: &[Capsule], out: &mut [f3
                     continue;
                 }
                 let r = rays.dirs[i];
+                if !r[0].is_finite() {
+                    continue;
+                }
                 let d = Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64);
                 let (dist, s) = ray_segment(&o, &d, &a, &b);
                 if s <= 0.0 {
@@ -242,20 +265,25 @@ pub fn render_ellipsoid(cam: &Camera, rays: &RayTable, e: &Ellipsoid, out: &mut 
         f64::NEG_INFINITY,
         f64::NEG_INFINITY,
     );
+    let mut unbounded = false;
     for dx in [-1.0, 1.0] {
         for dy in [-1.0, 1.0] {
             for dz in [-1.0, 1.0] {
-                let Some(px) =
-                    cam.project_camera(&Point3::from(c + Vector3::new(dx, dy, dz) * reach))
-                else {
-                    return;
-                };
-                x0 = x0.min(px.x);
-                y0 = y0.min(px.y);
-                x1 = x1.max(px.x);
-                y1 = y1.max(px.y);
+                match cam.project_camera(&Point3::from(c + Vector3::new(dx, dy, dz) * reach)) {
+                    Some(px) => {
+                        x0 = x0.min(px.x);
+                        y0 = y0.min(px.y);
+                        x1 = x1.max(px.x);
+                        y1 = y1.max(px.y);
+                    }
+                    // A corner outside the lens model: scan the whole image, as render does.
+                    None => unbounded = true,
+                }
             }
         }
+    }
+    if unbounded {
+        (x0, y0, x1, y1) = (0.0, 0.0, w as f64, h as f64);
     }
     if x1 < -2.0 || y1 < -2.0 || x0 > w as f64 + 2.0 || y0 > h as f64 + 2.0 {
         return;
@@ -276,7 +304,6 @@ pub fn render_ellipsoid(cam: &Camera, rays: &RayTable, e: &Ellipsoid, out: &mut 
         1.0 / e.radii[2],
     )) * a.transpose();
     let o = inv * (-c);
-    let rmin = e.radii.iter().cloned().fold(f64::INFINITY, f64::min);
     for y in ys..=ye {
         for x in xs..=xe {
             let i = y * w + x;
@@ -284,14 +311,17 @@ pub fn render_ellipsoid(cam: &Camera, rays: &RayTable, e: &Ellipsoid, out: &mut 
                 continue;
             }
             let r = rays.dirs[i];
-            let d = inv * Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64);
+            if !r[0].is_finite() {
+                continue;
+            }
+            let ray = Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64);
+            // Closest approach to the centre in the unit-sphere frame, then the
+            // first-order distance to the surface there, in metres, then pixels.
+            let d = inv * ray;
             let t = (-o.dot(&d) / d.norm_squared()).max(0.0);
-            let level = (o + d * t).norm();
-            // Depth of the closest approach, for metres -> pixels.
-            let depth = (Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64) * t)
-                .z
-                .max(1e-6);
-            let d_px = (level - 1.0) * rmin * f / depth;
+            let q = a.transpose() * (ray * t - c);
+            let depth = (ray * t).z.max(1e-6);
+            let d_px = first_order_distance(&q, &e.radii) * f / depth;
             let cov = (0.5 - d_px).clamp(0.0, 1.0) as f32;
             if cov > out[i] {
                 out[i] = cov;

@@ -195,6 +195,34 @@ fn bad_input_fails_cleanly() {
         .into_iter()
         .collect();
     assert!(left.iter().all(|n| *n == 0), "no shard may be left behind");
+    // A rig that is not z-up, and a configuration that cannot work.
+    let yup = pvhpose::Rig::new(
+        rigs::preset("ring8").unwrap().cameras().to_vec(),
+        pvhpose::UpAxis::Declared(pvhpose::Axis::NegY),
+    )
+    .unwrap();
+    let clips = dataset::load_clips(&mocap(), Split::Train).unwrap();
+    let e = Generator::new(
+        &yup,
+        clips.clone(),
+        Split::Train,
+        1,
+        SampleConfig::default(),
+    )
+    .err()
+    .unwrap();
+    assert!(
+        e.to_string().contains("expected a rig whose up is +z"),
+        "{e}"
+    );
+    let bad = SampleConfig {
+        jitter: f64::NAN,
+        ..Default::default()
+    };
+    let e = Generator::new(&rigs::preset("ring8").unwrap(), clips, Split::Train, 1, bad)
+        .err()
+        .unwrap();
+    assert!(e.to_string().starts_with("invalid `jitter`: NaN"), "{e}");
     // A split with no clips in the library.
     let mut o = options(&out, Split::Validation, 1);
     o.mocap = mocap();

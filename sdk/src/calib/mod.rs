@@ -17,7 +17,7 @@ pub mod json;
 pub mod panoptic;
 pub mod totalcapture;
 
-#[allow(unused_imports)]
+#[cfg(doc)]
 use crate::camera::Camera;
 
 /// A length unit used by a calibration file.
@@ -117,7 +117,10 @@ pub fn detect(text: &str) -> Option<Format> {
             None
         }
     } else {
-        let first = t.lines().next()?;
+        let first = t
+            .lines()
+            .map(str::trim)
+            .find(|l| !l.is_empty() && !l.starts_with('#'))?;
         let n: Vec<&str> = first.split_whitespace().collect();
         (n.len() == 2 && n.iter().all(|w| w.parse::<u32>().is_ok())).then_some(Format::TotalCapture)
     }

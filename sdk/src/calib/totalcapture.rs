@@ -12,6 +12,9 @@
 //! tx ty tz                             world-to-camera translation
 //! ```
 //!
+//! Bounds that do not start at 0 describe a crop of the sensor: the principal point is
+//! moved by `(min_col, min_row)` so that pixel (0, 0) is the crop's first pixel.
+//!
 //! The format does not state a length unit: [`LoadOptions::unit`] gives it (metres by
 //! default). Cameras are named `cam1`, `cam2`, ... in file order. Lines starting with
 //! `#` are comments.
@@ -28,7 +31,7 @@ use super::{LoadOptions, Unit};
 
 struct Lines<'a> {
     path: &'a Path,
-    iter: std::iter::Peekable<std::iter::Enumerate<std::str::Lines<'a>>>,
+    iter: std::iter::Enumerate<std::str::Lines<'a>>,
 }
 
 impl<'a> Lines<'a> {
@@ -75,7 +78,7 @@ impl<'a> Lines<'a> {
 pub fn parse(text: &str, path: &Path, opts: &LoadOptions) -> Result<Rig> {
     let mut lines = Lines {
         path,
-        iter: text.lines().enumerate().peekable(),
+        iter: text.lines().enumerate(),
     };
     let (_, head) = lines.numbers(2, "the header `num_cameras distortion_order`")?;
     let (n, order) = (head[0], head[1]);
@@ -143,7 +146,7 @@ pub fn parse(text: &str, path: &Path, opts: &LoadOptions) -> Result<Rig> {
             name,
             width as u32,
             height as u32,
-            Intrinsics::new(k[0], k[1], k[2], k[3]),
+            Intrinsics::new(k[0], k[1], k[2] - b[2], k[3] - b[0]),
             dist,
             Matrix3::from_row_slice(&r),
             Vector3::new(t[0], t[1], t[2]) * scale,
