@@ -1,0 +1,210 @@
+"""The dual-loss autoencoder (Trumble et al., ECCV 2018): 3D conv encoder, fully-connected
+bottleneck whose 78-D layer is the pose, decoder to the up-scaled volume, two skip connections
+that combine encoder and decoder activations by their mean.
+
+`forward(x)` returns `(pose (B, 78), volume (B, 1, No, No, No))`; `encode(x)` only the pose.
+The encoder is everything up to the pose layer (`encoder` and `pose` sub-modules), so a
+pose-regression checkpoint initialises it by name.
+
+Profiles:
+- `rt`, the shipped real-time design: reads the 32^3 PVH directly; stride-2 convs to 4^3; FC
+  64*4^3 -> 512 -> 78 (pose) -> 32*4^3; decoder up-samples by Conv3d + sub-voxel shuffle
+  (ESPCN) at 4->8->16->32 and, for x2/x4, 32->64 and 64->128; skips at 8^3 and 16^3. The encoder
+  is the same for every scale, so one pose pre-training initialises x1, x2 and x4. The decoder's
+  width at 32^3 and above shrinks with the scale to keep each model under 0.5 G multiply-adds.
+- `paper`, Table 1 as printed, for reference (see PaperAE).
+"""
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+POSE_DIM = 78
+OCCUPANCY_LOGIT = -4.0  # output bias at start: about 2 % occupancy (the truth's mean is about 1 %)
+
+
+def conv_block(cin, cout, stride=1, bn=True, k=3):
+    """Conv3d (same padding) + optional BatchNorm + ReLU."""
+    layers = [nn.Conv3d(cin, cout, k, stride, k // 2, bias=not bn)]
+    if bn:
+        layers.append(nn.BatchNorm3d(cout))
+    return nn.Sequential(*layers, nn.ReLU(inplace=True))
+
+
+class Shuffle3d(nn.Module):
+    """Sub-voxel shuffle: (B, C*s^3, D, H, W) -> (B, C, D*s, H*s, W*s). Channel c*s^3 + a*s^2
+    + b*s + e goes to offset (a, b, e) in (z, y, x) of each s^3 block."""
+
+    def __init__(self, s):
+        super().__init__()
+        self.s = s
+
+    def forward(self, x):
+        b, c, d, h, w = (int(v) for v in x.shape)
+        s = self.s
+        c //= s ** 3
+        x = x.reshape(b, c, s, s, s, d, h, w).permute(0, 1, 5, 2, 6, 3, 7, 4)
+        return x.reshape(b, c, d * s, h * s, w * s)
+
+
+def up_block(cin, cout, bn=True, act=True):
+    """x2 up-sampling: Conv3d to cout*8 channels at the low resolution, then shuffle."""
+    layers = [nn.Conv3d(cin, cout * 8, 3, 1, 1, bias=not bn)]
+    if bn:
+        layers.append(nn.BatchNorm3d(cout * 8))
+    if act:
+        layers.append(nn.ReLU(inplace=True))
+    return nn.Sequential(*layers, Shuffle3d(2))
+
+
+# Decoder width at 32^3 per scale (and 2 channels at 64^3 for x2/x4): the multiply-add budget.
+RT_C32 = {1: 8, 2: 6, 4: 4}
+
+
+class RtAE(nn.Module):
+    def __init__(self, scale, bn=True):
+        super().__init__()
+        self.scale = scale
+        c32 = RT_C32[scale]
+        self.encoder = nn.ModuleDict({
+            "c32": conv_block(1, 8, 1, bn),         # 8 @ 32^3
+            "c16a": conv_block(8, 16, 2, bn),       # 16 @ 16^3
+            "c16b": conv_block(16, 16, 1, bn),      # 16 @ 16^3 -> skip
+            "c8a": conv_block(16, 32, 2, bn),       # 32 @ 8^3
+            "c8b": conv_block(32, 32, 1, bn),       # 32 @ 8^3 -> skip
+            "c4a": conv_block(32, 64, 2, bn),       # 64 @ 4^3
+            "c4b": conv_block(64, 64, 1, bn),       # 64 @ 4^3
+        })
+        self.pose = nn.Sequential(nn.Flatten(), nn.Linear(64 * 64, 512), nn.ReLU(inplace=True),
+                                  nn.Linear(512, POSE_DIM))
+        self.unpose = nn.Sequential(nn.Linear(POSE_DIM, 32 * 64), nn.ReLU(inplace=True))
+        self.up8 = up_block(32, 32, bn)             # 32 @ 8^3, mean with skip
+        self.d8 = conv_block(32, 32, 1, bn)
+        self.up16 = up_block(32, 16, bn)            # 16 @ 16^3, mean with skip
+        self.d16 = conv_block(16, 16, 1, bn)
+        self.up32 = up_block(16, c32, bn)           # c32 @ 32^3
+        self.d32 = conv_block(c32, c32, 1, bn)
+        if scale == 1:
+            self.head = nn.Conv3d(c32, 1, 3, 1, 1)
+        elif scale == 2:
+            self.head = nn.Sequential(up_block(c32, 2, bn), nn.Conv3d(2, 1, 3, 1, 1))
+        else:
+            self.head = nn.Sequential(up_block(c32, 2, bn), nn.Conv3d(2, 8, 3, 1, 1), Shuffle3d(2))
+        nn.init.constant_([m for m in self.head.modules() if isinstance(m, nn.Conv3d)][-1].bias, OCCUPANCY_LOGIT)
+
+    def features(self, x):
+        e = self.encoder
+        x = e["c16b"](e["c16a"](e["c32"](x)))
+        skip16 = x
+        x = e["c8b"](e["c8a"](x))
+        skip8 = x
+        x = e["c4b"](e["c4a"](x))
+        return self.pose(x), skip8, skip16
+
+    def encode(self, x):
+        return self.features(x)[0]
+
+    def forward(self, x):
+        pose, skip8, skip16 = self.features(x)
+        y = self.unpose(pose).reshape(-1, 32, 4, 4, 4)
+        y = self.d8((self.up8(y) + skip8) * 0.5)
+        y = self.d16((self.up16(y) + skip16) * 0.5)
+        y = self.d32(self.up32(y))
+        return pose, torch.sigmoid(self.head(y))
+
+
+# Table 1. Encoder: (channels, kernel) per conv, max-pool after the 4th; decoder likewise.
+PAPER_E = {1: [(96, 5), (96, 5), (96, 3), (96, 3), (96, 3)],
+           2: [(32, 5), (64, 5), (96, 3), (96, 3), (96, 3), (96, 3)],
+           4: [(32, 5), (32, 5), (32, 3), (64, 3), (96, 3), (96, 3), (96, 3)]}
+PAPER_D = {1: [(96, 3), (96, 3), (96, 3), (96, 3), (64, 5), (1, 5)],
+           2: [(96, 3), (96, 3), (96, 3), (96, 3), (64, 3), (64, 3), (32, 5), (1, 5)],
+           4: [(96, 3), (96, 3), (96, 3), (96, 3), (64, 3), (64, 3), (32, 3), (32, 3), (32, 5), (1, 5)]}
+PAPER_UP_AFTER = {1: [2], 2: [2, 6], 4: [2, 6, 8]}  # decoder layers followed by x2 up-sampling
+
+
+class PaperAE(nn.Module):
+    """Table 1 read with 'valid' (unpadded) convolutions, the reading under which the printed
+    numbers close: E_1 takes 32^3 to 8^3 (one max-pool), B is FC 1024-1024-78(J)-216 with
+    216 = 1 x 6^3, and D_n's unpadded ConvTranspose3d layers (3^3: +2, 5^3: +4) plus one
+    nearest x2 up-sampling per max-pool/scale step take 6^3 to exactly (32n)^3 (x1: 6-8-10-20-22-
+    24-28-32). The input is the 32^3 PVH tricubic up-sampled to (32n)^3 outside the network, as in
+    the paper. The two skips join the two largest resolutions where encoder and decoder
+    activations have the same shape. Activations are not stated in the paper: ReLU, sigmoid out.
+    """
+
+    def __init__(self, scale):
+        super().__init__()
+        self.scale = scale
+        n = 32 * scale
+        enc, sizes, cin = [], [], 1
+        for i, (c, k) in enumerate(PAPER_E[scale]):
+            enc.append(nn.Sequential(nn.Conv3d(cin, c, k), nn.ReLU(inplace=True)))
+            n -= k - 1
+            if i == 3:
+                enc[-1].append(nn.MaxPool3d(2))
+                n //= 2
+            sizes.append((c, n))
+            cin = c
+        self.encoder = nn.ModuleList(enc)
+        self.pose = nn.Sequential(nn.Flatten(), nn.Linear(cin * n ** 3, 1024), nn.ReLU(inplace=True),
+                                  nn.Linear(1024, 1024), nn.ReLU(inplace=True), nn.Linear(1024, POSE_DIM))
+        self.unpose = nn.Sequential(nn.Linear(POSE_DIM, 216), nn.ReLU(inplace=True))
+        dec, dsizes, cin, n = [], [], 1, 6
+        layers = PAPER_D[scale]
+        for i, (c, k) in enumerate(layers, 1):
+            last = i == len(layers)
+            dec.append(nn.Sequential(nn.ConvTranspose3d(cin, c, k), nn.Identity() if last else nn.ReLU(inplace=True)))
+            n += k - 1
+            if i in PAPER_UP_AFTER[scale]:
+                dec[-1].append(nn.Upsample(scale_factor=2, mode="nearest"))
+                n *= 2
+            dsizes.append((c, n))
+            cin = c
+        assert n == 32 * scale, n
+        nn.init.constant_(dec[-1][0].bias, OCCUPANCY_LOGIT)
+        self.decoder = nn.ModuleList(dec)
+        pairs = [(i, j) for i, a in enumerate(sizes) for j, b in enumerate(dsizes) if a == b]
+        self.skips = dict(sorted(pairs, key=lambda p: -sizes[p[0]][1])[:2])  # encoder -> decoder layer
+
+    def encode(self, x):
+        for layer in self.encoder:
+            x = layer(x)
+        return self.pose(x)
+
+    def forward(self, x):
+        saved = {}
+        for i, layer in enumerate(self.encoder):
+            x = layer(x)
+            if i in self.skips:
+                saved[self.skips[i]] = x
+        pose = self.pose(x)
+        y = self.unpose(pose).reshape(-1, 1, 6, 6, 6)
+        for j, layer in enumerate(self.decoder):
+            y = layer(y)
+            if j in saved:
+                y = (y + saved[j]) * 0.5
+        return pose, torch.sigmoid(y)
+
+
+def build(profile, scale, bn=True):
+    if profile == "rt":
+        return RtAE(scale, bn)
+    if profile == "paper":
+        return PaperAE(scale)
+    raise ValueError(f"unknown profile {profile!r}")
+
+
+def input_scale(profile, scale):
+    """How much the network's input is up-sampled from the 32^3 PVH."""
+    return scale if profile == "paper" else 1
+
+
+def fold_bn(model):
+    """Fold every Conv3d + BatchNorm3d pair (eval statistics) into the conv, in place."""
+    for m in model.modules():
+        if isinstance(m, nn.Sequential):
+            for i in range(len(m) - 1):
+                if isinstance(m[i], nn.Conv3d) and isinstance(m[i + 1], nn.BatchNorm3d):
+                    m[i] = nn.utils.fusion.fuse_conv_bn_eval(m[i], m[i + 1])
+                    m[i + 1] = nn.Identity()
+    return model

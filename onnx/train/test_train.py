@@ -1,0 +1,131 @@
+"""A seconds-long check of the training code: `python onnx/train/test_train.py` (or pytest).
+
+Makes a tiny data set with the `pvhpose synth` binary (target/release or target/debug; numpy
+fakes if neither is built), pre-trains the rt encoder and trains rt x1 for a few steps each,
+resumes, exports, and loads the export in onnxruntime. Skipped where torch is not installed.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+try:
+    import torch  # noqa: F401
+    import data
+    import export
+    import train
+except ImportError:
+    torch = None
+
+
+def synth(out, split, frames, seed):
+    """Run `pvhpose synth`; False if the binary is not built."""
+    for build in ("release", "debug"):
+        exe = os.path.join(data.REPO, "target", build, "pvhpose")
+        if os.path.exists(exe):
+            subprocess.run([exe, "synth", "--rig", "ring8", "--split", split, "--frames", str(frames),
+                            "--seed", str(seed), "--out", out, "--truth", "64", "--shard-size", "8"],
+                           check=True, capture_output=True, cwd=data.REPO)
+            return True
+    return False
+
+
+def fake(out, split, frames, seed):
+    """A numpy stand-in in the same layout: a ball at a random place, joints around its centre."""
+    rng = np.random.default_rng(seed)
+    c = rng.uniform(-0.4, 0.4, (frames, 3)).astype(np.float32)
+    offsets = rng.uniform(-0.2, 0.2, (26, 3)).astype(np.float32)
+
+    def ball(n):
+        x = (np.arange(n) + 0.5) / n * 2.2 - 1.1
+        z, y, xx = np.meshgrid(x, x, x, indexing="ij")
+        d = np.sqrt((xx[None] - c[:, 0, None, None, None]) ** 2 + (y[None] - c[:, 1, None, None, None]) ** 2
+                    + (z[None] - c[:, 2, None, None, None]) ** 2)
+        return (np.clip(0.3 - d, 0, 0.05) / 0.05 * 255).astype(np.uint8)
+
+    d = os.path.join(out, "shard-00000")
+    os.makedirs(d)
+    np.save(os.path.join(d, "input.npy"), ball(32))
+    t = ball(64).reshape(frames, -1)
+    nz = [np.nonzero(r)[0].astype(np.uint32) for r in t]
+    np.save(os.path.join(d, "truth64_offsets.npy"), np.cumsum([0] + [len(i) for i in nz]).astype(np.int64))
+    np.save(os.path.join(d, "truth64_index.npy"), np.concatenate(nz))
+    np.save(os.path.join(d, "truth64_value.npy"), np.concatenate([r[i] for r, i in zip(t, nz)]))
+    np.save(os.path.join(d, "joints.npy"), c[:, None] + offsets[None])
+    m = {"format": "pvhpose-synth", "version": 1, "input_res": 32, "edge_m": 2.2, "truth_res": [64],
+         "shards": ["shard-00000"], "samples": frames, "split": split, "seed": seed,
+         "rig": {"preset": "fake"}, "generator": "test_train.py fake"}
+    with open(os.path.join(out, "manifest.json"), "w") as f:
+        json.dump(m, f)
+
+
+@unittest.skipIf(torch is None, "torch is not installed")
+class TrainTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        t = cls.tmp.name
+        cls.train_dir, cls.val_dir = os.path.join(t, "train"), os.path.join(t, "val")
+        if not (synth(cls.train_dir, "train", 16, 1) and synth(cls.val_dir, "validation", 8, 2)):
+            fake(cls.train_dir, "train", 16, 1)
+            fake(cls.val_dir, "validation", 8, 2)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def run_train(self, out, *extra):
+        common = ["--data", self.train_dir, "--val", self.val_dir, "--out", out, "--batch", "8",
+                  "--limit", "8", "--log-every", "1", "--minutes", "5", "--val-samples", "8"]
+        train.main(common + list(extra))
+        with open(os.path.join(out, "log.csv")) as f:
+            return [float(r.split(",")[3]) for r in f.read().splitlines()[1:]]
+
+    def test_rotation_keeps_joints_on_the_body(self):
+        ds = data.SynthSet([self.train_dir], out_res=64, limit=8)
+        s, i = ds.index[0]
+        vol = ds.truth(ds.shards[s][0], [64], i)
+        j = np.array(ds.shards[s][0]["joints"][i]) / ds.pose_scale
+
+        def on_body(v, u):
+            x, y, z = np.clip(((u + 1) / 2 * 64).astype(int), 0, 63).T
+            return v[z, y, x].mean()
+
+        for k in range(1, 4):
+            self.assertAlmostEqual(on_body(data.rot90_volume(vol, k), data.rotate_z(j, k * np.pi / 2)),
+                                   on_body(vol, j), places=5)
+
+    def test_train_resume_export(self):
+        t = self.tmp.name
+        enc = self.run_train(os.path.join(t, "enc"), "--stage", "encoder", "--steps", "15")
+        self.assertLess(np.mean(enc[-3:]), enc[0])
+        full = os.path.join(t, "x1")
+        self.run_train(full, "--scale", "1", "--init", os.path.join(t, "enc", "best.pt"), "--steps", "10")
+        losses = self.run_train(full, "--resume", "--steps", "20")
+        self.assertEqual(len(losses), 20)
+        self.assertLess(np.mean(losses[-3:]), losses[0])
+
+        path = os.path.join(t, "x1.onnx")
+        golden = os.path.join(t, "golden")
+        export.main(["--ckpt", os.path.join(full, "last.pt"), "--out", path, "--val", self.val_dir,
+                     "--samples", "2", "--golden", golden])
+        sess = export.session(path)
+        meta = sess.get_modelmeta().custom_metadata_map
+        self.assertEqual(meta["pvhpose.joints"].split(","), data.joint_names())
+        self.assertEqual((meta["pvhpose.profile"], meta["pvhpose.scale"], meta["pvhpose.output_res"]),
+                         ("rt", "1", "32"))
+        self.assertAlmostEqual(float(meta["pvhpose.pose_scale_m"]), 1.1)
+        self.assertEqual(json.loads(meta["pvhpose.training_data"])[0]["split"], "train")
+        pose, vol = sess.run(None, {"pvh": np.load(os.path.join(golden, "sample0_input.npy"))})
+        self.assertEqual(vol.shape, (1, 1, 32, 32, 32))
+        np.testing.assert_allclose(pose, np.load(os.path.join(golden, "sample0_pose.npy")), atol=1e-6)
+
+
+if __name__ == "__main__":
+    unittest.main()

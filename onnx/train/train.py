@@ -1,0 +1,215 @@
+"""Train the dual-loss autoencoder on pvhpose-synth data sets.
+
+    # 1. the encoder alone, as pose regression (the rt encoder is the same for x1, x2 and x4)
+    python onnx/train/train.py --profile rt --stage encoder --data D1 [D2 ...] --val V \
+        --out onnx/train/runs/rt-encoder --minutes 60
+    # 2. the full model, initialised from it
+    python onnx/train/train.py --profile rt --scale 2 --stage full --init onnx/train/runs/rt-encoder/best.pt \
+        --data D1 [D2 ...] --val V --out onnx/train/runs/rt-x2 --minutes 240
+    # continue a run (after SIGTERM/SIGINT, a crash or on another machine)
+    python onnx/train/train.py --resume --out onnx/train/runs/rt-x2 --minutes 240
+
+Loss: encoder stage `MSE(pose)`; full stage `MSE(volume) + lambda * MSE(pose)`, both means, pose
+normalised by half the box edge (data.py). Writes to --out: `last.pt` (every --ckpt-minutes and
+on exit), `best.pt` (lowest validation MPJPE), `log.csv` (step, time, losses, validation).
+"""
+import argparse
+import csv
+import json
+import os
+import signal
+import time
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+import data
+import model as M
+
+LOG = ["step", "time_s", "epoch", "loss", "pose_mse", "vol_mse", "val_mpjpe_mm", "val_vol_mse"]
+
+
+def parse(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--profile", default="rt", choices=["rt", "paper"])
+    ap.add_argument("--scale", type=int, default=1, choices=[1, 2, 4])
+    ap.add_argument("--stage", default="full", choices=["encoder", "full"])
+    ap.add_argument("--norm", default="bn", choices=["bn", "none"], help="rt: BatchNorm (folded at export) or none")
+    ap.add_argument("--data", nargs="+", help="training data set folder(s)")
+    ap.add_argument("--val", nargs="+", help="validation data set folder(s)")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--init", help="encoder-stage checkpoint to initialise the encoder from")
+    ap.add_argument("--resume", action="store_true", help="continue from --out/last.pt")
+    ap.add_argument("--minutes", type=float, default=10, help="wall-clock budget of this run")
+    ap.add_argument("--steps", type=int, help="stop after this many steps in total")
+    ap.add_argument("--batch", type=int, default=8)
+    ap.add_argument("--optimizer", default="adam", choices=["adam", "adadelta"])
+    ap.add_argument("--lr", type=float, help="default: 1e-3 (Adam), 1.0 (Adadelta)")
+    ap.add_argument("--lam", type=float, default=1e-3, help="weight of MSE(pose) in the full stage")
+    ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
+    ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
+    ap.add_argument("--val-samples", type=int, default=256)
+    ap.add_argument("--val-minutes", type=float, default=5)
+    ap.add_argument("--ckpt-minutes", type=float, default=5)
+    ap.add_argument("--log-every", type=int, default=20)
+    ap.add_argument("--limit", type=int, help="use only the first N training samples")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=2)
+    return ap.parse_args(argv)
+
+
+def optimizer(params, a):
+    if a.optimizer == "adam":
+        return torch.optim.Adam(params, lr=a.lr or 1e-3)
+    return torch.optim.Adadelta(params, lr=a.lr or 1.0)
+
+
+def batches(ds, order, pos, size):
+    """Collated batches of `ds` in `order`, starting at `pos`."""
+    for s in range(pos, len(order) - size + 1, size):
+        items = [ds[int(i)] for i in order[s:s + size]]
+        yield s + size, [torch.stack(x) for x in zip(*items)]
+
+
+def validate(net, ds, stage, batch):
+    net.eval()
+    errs, vmse = [], []
+    with torch.no_grad():
+        for _, (x, t, p) in batches(ds, np.arange(len(ds)), 0, batch):
+            if stage == "encoder":
+                q = net.encode(x)
+            else:
+                q, v = net(x)
+                vmse.append(F.mse_loss(v, t).item())
+            d = (q - p).reshape(len(p), -1, 3).norm(dim=-1)
+            errs.append(d.mean(dim=1))
+    net.train()
+    mpjpe = torch.cat(errs).mean().item() * ds.pose_scale * 1000
+    return mpjpe, float(np.mean(vmse)) if vmse else float("nan")
+
+
+def save(path, state):
+    tmp = path + ".tmp"
+    torch.save(state, tmp)
+    os.replace(tmp, path)
+
+
+def load_encoder(net, path):
+    """Copy the encoder and pose layers of an encoder-stage checkpoint into `net`."""
+    src = torch.load(path, map_location="cpu", weights_only=False)["model"]
+    own = net.state_dict()
+    keys = [k for k in own if k.startswith(("encoder.", "pose."))]
+    missing = [k for k in keys if k not in src or src[k].shape != own[k].shape]
+    if missing:
+        raise ValueError(f"{path}: no matching {missing[:3]}... for this model's encoder")
+    net.load_state_dict({**own, **{k: src[k] for k in keys}})
+
+
+def main(argv=None):
+    a = parse(argv)
+    last = os.path.join(a.out, "last.pt")
+    ck = None
+    if a.resume:  # the run's own arguments, except the budget and (if given) the data paths
+        ck = torch.load(last, map_location="cpu", weights_only=False)
+        saved = argparse.Namespace(**ck["args"])
+        saved.resume, saved.minutes, saved.steps, saved.out = True, a.minutes, a.steps, a.out
+        saved.data, saved.val = a.data or saved.data, a.val or saved.val
+        a = saved
+    if not a.data or not a.val:
+        raise SystemExit("--data and --val are needed (or --resume with a checkpoint that has them)")
+    torch.set_num_threads(a.threads)
+    torch.manual_seed(a.seed)
+    os.makedirs(a.out, exist_ok=True)
+
+    out_res = None if a.stage == "encoder" else 32 * a.scale
+    n_in = M.input_scale(a.profile, a.scale)
+    train = data.SynthSet(a.data, out_res, n_in, bool(a.rot90), a.small_angle_deg, a.seed, a.limit)
+    val = data.SynthSet(a.val, out_res, n_in, limit=a.val_samples)
+    if len(train) < a.batch or len(val) < a.batch:
+        raise SystemExit(f"need at least --batch {a.batch} training and validation samples")
+    net = M.build(a.profile, a.scale, a.norm == "bn")
+    params = (list(net.encoder.parameters()) + list(net.pose.parameters())
+              if a.stage == "encoder" else list(net.parameters()))
+    opt = optimizer(params, a)
+    step, epoch, pos, elapsed, best = 0, 0, 0, 0.0, float("inf")
+    if ck:
+        net.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["optimizer"])
+        step, epoch, pos, elapsed, best = ck["step"], ck["epoch"], ck["pos"], ck["elapsed"], ck["best"]
+    elif a.init:
+        load_encoder(net, a.init)
+
+    def state():
+        return {"model": net.state_dict(), "optimizer": opt.state_dict(), "args": vars(a), "step": step,
+                "epoch": epoch, "pos": pos, "elapsed": elapsed + time.time() - t0, "best": best,
+                "edge_m": train.edge_m, "training_data": train.provenance()}
+
+    stop = []
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stop.append(1))
+    log_path = os.path.join(a.out, "log.csv")
+    new_log = ck is None or not os.path.exists(log_path)
+    logf = open(log_path, "w" if new_log else "a", newline="")
+    log = csv.DictWriter(logf, LOG)
+    if new_log:
+        log.writeheader()
+        with open(os.path.join(a.out, "args.json"), "w") as f:
+            json.dump(vars(a), f, indent=1)
+    t0 = time.time()
+    t_ckpt = t_val = t0
+    run = {"loss": [], "pose_mse": [], "vol_mse": []}
+    net.train()
+    print(f"{a.profile} x{a.scale} {a.stage}: {len(train)} training samples, {len(val)} validation, "
+          f"step {step}, epoch {epoch}", flush=True)
+    if a.steps is not None and step >= a.steps:
+        stop.append(1)
+    while not stop:
+        train.set_epoch(epoch)
+        order = np.random.default_rng((a.seed, epoch)).permutation(len(train))
+        for pos, (x, t, p) in batches(train, order, pos, a.batch):
+            if a.stage == "encoder":
+                lp = F.mse_loss(net.encode(x), p)
+                lv = torch.zeros(())
+                loss = lp
+            else:
+                q, v = net(x)
+                lp, lv = F.mse_loss(q, p), F.mse_loss(v, t)
+                loss = lv + a.lam * lp
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            step += 1
+            for k, value in (("loss", loss), ("pose_mse", lp), ("vol_mse", lv)):
+                run[k].append(value.item())
+            now = time.time()
+            done = (now - t0 > a.minutes * 60) or (a.steps is not None and step >= a.steps) or bool(stop)
+            row = None
+            if done or now - t_val > a.val_minutes * 60:
+                mpjpe, vmse = validate(net, val, a.stage, a.batch)
+                row = {"val_mpjpe_mm": f"{mpjpe:.2f}", "val_vol_mse": f"{vmse:.6f}"}
+                t_val = now
+                if mpjpe < best:
+                    best = mpjpe
+                    save(os.path.join(a.out, "best.pt"), state())
+            if row is not None or step % a.log_every == 0:
+                row = {**(row or {}), "step": step, "time_s": f"{elapsed + now - t0:.1f}", "epoch": epoch,
+                       **{k: f"{np.mean(v):.6f}" for k, v in run.items()}}
+                log.writerow(row)
+                logf.flush()
+                print(", ".join(f"{k} {v}" for k, v in row.items()), flush=True)
+                run = {k: [] for k in run}
+            if done or now - t_ckpt > a.ckpt_minutes * 60:
+                save(last, state())
+                t_ckpt = now
+            if done:
+                stop.append(1)
+                break
+        else:
+            epoch, pos = epoch + 1, 0
+    logf.close()
+    return best
+
+
+if __name__ == "__main__":
+    main()
