@@ -161,6 +161,84 @@ fn ray_segment(
     ((q - (a + u * t)).norm(), s)
 }
 
+/// The pixel box (first and last column, first and last row) covering the projections
+/// of the cubes of half-side `r` around the camera-frame `centres`, with a 2-pixel margin
+/// and clipped to the image; the whole image when a corner cannot be projected, `None`
+/// when the box misses the image.
+fn pixel_box(
+    cam: &Camera,
+    centres: &[Vector3<f64>],
+    r: f64,
+    w: usize,
+    h: usize,
+) -> Option<(usize, usize, usize, usize)> {
+    let (mut x0, mut y0, mut x1, mut y1) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for c in centres {
+        for dx in [-1.0, 1.0] {
+            for dy in [-1.0, 1.0] {
+                for dz in [-1.0, 1.0] {
+                    let p = Point3::from(c + Vector3::new(dx, dy, dz) * r);
+                    // A corner outside the lens model: scan the whole image.
+                    let Some(px) = cam.project_camera(&p) else {
+                        return Some((0, w - 1, 0, h - 1));
+                    };
+                    x0 = x0.min(px.x);
+                    y0 = y0.min(px.y);
+                    x1 = x1.max(px.x);
+                    y1 = y1.max(px.y);
+                }
+            }
+        }
+    }
+    let m = 2.0;
+    if x1 < -m || y1 < -m || x0 > w as f64 + m || y0 > h as f64 + m {
+        return None;
+    }
+    Some((
+        (x0 - m).floor().max(0.0) as usize,
+        ((x1 + m).ceil().max(0.0) as usize).min(w - 1),
+        (y0 - m).floor().max(0.0) as usize,
+        ((y1 + m).ceil().max(0.0) as usize).min(h - 1),
+    ))
+}
+
+/// Raise `out` to the coverage `clamp(0.5 - d_px, 0, 1)` over the pixel box, where
+/// `d_px(ray)` is the signed distance in pixels from a pixel's ray (camera frame, unit)
+/// to the surface, or `None` where the ray misses. Covered pixels and pixels the lens
+/// cannot invert are skipped.
+fn cover(
+    rays: &RayTable,
+    out: &mut [f32],
+    (xs, xe, ys, ye): (usize, usize, usize, usize),
+    d_px: impl Fn(Vector3<f64>) -> Option<f64>,
+) {
+    let w = rays.width as usize;
+    for y in ys..=ye {
+        for x in xs..=xe {
+            let i = y * w + x;
+            if out[i] >= 1.0 {
+                continue;
+            }
+            let r = rays.dirs[i];
+            if !r[0].is_finite() {
+                continue;
+            }
+            let Some(d) = d_px(Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64)) else {
+                continue;
+            };
+            let cov = (0.5 - d).clamp(0.0, 1.0) as f32;
+            if cov > out[i] {
+                out[i] = cov;
+            }
+        }
+    }
+}
+
 /// Render the silhouette of `capsules` seen by `cam` into `out` (`width * height`
 /// coverages in [0, 1], row-major). `rays` must be `cam`'s table.
 pub fn render(cam: &Camera, rays: &RayTable, capsules: &[Capsule], out: &mut [f32]) {
@@ -170,78 +248,21 @@ pub fn render(cam: &Camera, rays: &RayTable, capsules: &[Capsule], out: &mut [f3
         return;
     }
     let f = cam.intrinsics().fx.min(cam.intrinsics().fy);
+    let o = Vector3::zeros();
     for cap in capsules {
         let a = cam.world_to_camera(&cap.a).coords;
         let b = cam.world_to_camera(&cap.b).coords;
-        // Screen bounds: project points around both end spheres (with margin), and
-        // skip capsules behind the camera.
         if a.z <= cap.radius && b.z <= cap.radius {
+            continue; // behind the camera
+        }
+        let Some(bbox) = pixel_box(cam, &[a, b], cap.radius, w, h) else {
             continue;
-        }
-        let (mut x0, mut y0, mut x1, mut y1) = (
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
-        );
-        let mut unbounded = false;
-        for c in [a, b] {
-            for dx in [-1.0, 1.0] {
-                for dy in [-1.0, 1.0] {
-                    for dz in [-1.0, 1.0] {
-                        let p = Point3::from(c + Vector3::new(dx, dy, dz) * cap.radius);
-                        match cam.project_camera(&p) {
-                            Some(px) => {
-                                x0 = x0.min(px.x);
-                                y0 = y0.min(px.y);
-                                x1 = x1.max(px.x);
-                                y1 = y1.max(px.y);
-                            }
-                            None => unbounded = true,
-                        }
-                    }
-                }
-            }
-        }
-        let (xs, xe, ys, ye) = if unbounded {
-            (0, w - 1, 0, h - 1)
-        } else {
-            let m = 2.0;
-            if x1 < -m || y1 < -m || x0 > w as f64 + m || y0 > h as f64 + m {
-                continue;
-            }
-            (
-                (x0 - m).floor().max(0.0) as usize,
-                ((x1 + m).ceil().max(0.0) as usize).min(w - 1),
-                (y0 - m).floor().max(0.0) as usize,
-                ((y1 + m).ceil().max(0.0) as usize).min(h - 1),
-            )
         };
-        let o = Vector3::zeros();
-        for y in ys..=ye {
-            for x in xs..=xe {
-                let i = y * w + x;
-                if out[i] >= 1.0 {
-                    continue;
-                }
-                let r = rays.dirs[i];
-                if !r[0].is_finite() {
-                    continue;
-                }
-                let d = Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64);
-                let (dist, s) = ray_segment(&o, &d, &a, &b);
-                if s <= 0.0 {
-                    continue;
-                }
-                // Distance to the surface in pixels at the closest approach's depth.
-                let depth = (d * s).z.max(1e-6);
-                let d_px = (dist - cap.radius) * f / depth;
-                let cov = (0.5 - d_px).clamp(0.0, 1.0) as f32;
-                if cov > out[i] {
-                    out[i] = cov;
-                }
-            }
-        }
+        cover(rays, out, bbox, |d| {
+            let (dist, s) = ray_segment(&o, &d, &a, &b);
+            // Distance to the surface in pixels at the closest approach's depth.
+            (s > 0.0).then(|| (dist - cap.radius) * f / (d * s).z.max(1e-6))
+        });
     }
 }
 
@@ -258,44 +279,9 @@ pub fn render_ellipsoid(cam: &Camera, rays: &RayTable, e: &Ellipsoid, out: &mut 
     if c.z <= reach {
         return;
     }
-    // Screen bounds of the bounding sphere.
-    let (mut x0, mut y0, mut x1, mut y1) = (
-        f64::INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::NEG_INFINITY,
-    );
-    let mut unbounded = false;
-    for dx in [-1.0, 1.0] {
-        for dy in [-1.0, 1.0] {
-            for dz in [-1.0, 1.0] {
-                match cam.project_camera(&Point3::from(c + Vector3::new(dx, dy, dz) * reach)) {
-                    Some(px) => {
-                        x0 = x0.min(px.x);
-                        y0 = y0.min(px.y);
-                        x1 = x1.max(px.x);
-                        y1 = y1.max(px.y);
-                    }
-                    // A corner outside the lens model: scan the whole image, as render does.
-                    None => unbounded = true,
-                }
-            }
-        }
-    }
-    if unbounded {
-        (x0, y0, x1, y1) = (0.0, 0.0, w as f64, h as f64);
-    }
-    if x1 < -2.0 || y1 < -2.0 || x0 > w as f64 + 2.0 || y0 > h as f64 + 2.0 {
+    let Some(bbox) = pixel_box(cam, &[c], reach, w, h) else {
         return;
-    }
-    let (xs, xe) = (
-        (x0 - 2.0).floor().max(0.0) as usize,
-        ((x1 + 2.0).ceil().max(0.0) as usize).min(w - 1),
-    );
-    let (ys, ye) = (
-        (y0 - 2.0).floor().max(0.0) as usize,
-        ((y1 + 2.0).ceil().max(0.0) as usize).min(h - 1),
-    );
+    };
     // The ellipsoid in camera coordinates, scaled to the unit sphere: q = S A^T (x - c).
     let a = cam.rotation().matrix() * e.axes;
     let inv = nalgebra::Matrix3::from_diagonal(&Vector3::new(
@@ -304,30 +290,14 @@ pub fn render_ellipsoid(cam: &Camera, rays: &RayTable, e: &Ellipsoid, out: &mut 
         1.0 / e.radii[2],
     )) * a.transpose();
     let o = inv * (-c);
-    for y in ys..=ye {
-        for x in xs..=xe {
-            let i = y * w + x;
-            if out[i] >= 1.0 {
-                continue;
-            }
-            let r = rays.dirs[i];
-            if !r[0].is_finite() {
-                continue;
-            }
-            let ray = Vector3::new(r[0] as f64, r[1] as f64, r[2] as f64);
-            // Closest approach to the centre in the unit-sphere frame, then the
-            // first-order distance to the surface there, in metres, then pixels.
-            let d = inv * ray;
-            let t = (-o.dot(&d) / d.norm_squared()).max(0.0);
-            let q = a.transpose() * (ray * t - c);
-            let depth = (ray * t).z.max(1e-6);
-            let d_px = first_order_distance(&q, &e.radii) * f / depth;
-            let cov = (0.5 - d_px).clamp(0.0, 1.0) as f32;
-            if cov > out[i] {
-                out[i] = cov;
-            }
-        }
-    }
+    cover(rays, out, bbox, |ray| {
+        // Closest approach to the centre in the unit-sphere frame, then the first-order
+        // distance to the surface there, in metres, then pixels.
+        let d = inv * ray;
+        let t = (-o.dot(&d) / d.norm_squared()).max(0.0);
+        let q = a.transpose() * (ray * t - c);
+        Some(first_order_distance(&q, &e.radii) * f / (ray * t).z.max(1e-6))
+    });
 }
 
 #[cfg(test)]
