@@ -12,7 +12,7 @@ use pvhpose_synth::dataset::{self, DatasetOptions};
 use pvhpose_synth::faults::FaultProfile;
 use pvhpose_synth::library::Split;
 use pvhpose_synth::rigs;
-use pvhpose_synth::sample::{Generator, SampleConfig};
+use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
 
 use crate::{render, CliResult};
 
@@ -49,6 +49,13 @@ pub struct SynthArgs {
     /// preset's, e.g. 0.25 for ring8, 1 for arc6).
     #[arg(long)]
     matte_scale: Option<f64>,
+    /// Make runs of this many consecutive frames (sample i is frame i % N of run i / N),
+    /// for temporal models and evaluation with smoothing.
+    #[arg(long)]
+    sequence: Option<usize>,
+    /// Frame rate of the runs made by --sequence.
+    #[arg(long, default_value_t = 30.0)]
+    fps: f64,
     /// Worker threads.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -81,6 +88,7 @@ pub fn run(a: SynthArgs) -> CliResult {
         truth_res: a.truth.clone(),
         faults,
         combine: a.combine,
+        sequence: a.sequence.map(|len| SequenceConfig { len, fps: a.fps }),
         ..Default::default()
     };
     let pool = rayon::ThreadPoolBuilder::new()

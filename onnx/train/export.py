@@ -9,7 +9,7 @@
 - onnxruntime (2 threads) is compared with PyTorch on real samples from --val (max abs diff) and
   timed; a few golden input/output pairs are written as .npy to --golden (default: `golden/`
   next to the checkpoint): `sampleK_input.npy` (1, 1, 32, 32, 32), `sampleK_pose.npy` (1, 78),
-  `sampleK_volume.npy` (1, 1, N, N, N), all float32, outputs from onnxruntime.
+  `sampleK_volume.npy` (1, 1, N, N, N), all float32, outputs from PyTorch.
 
 Graph only (to count multiply-adds of a model too big to store, e.g. the paper profile):
 `--profile paper --scale 2 --untrained --no-weights` exports the weights as graph inputs.
@@ -97,8 +97,9 @@ def session(path, threads=2):
 
 
 def verify(net, path, inputs, runs=20):
-    """Max abs differences (pose, volume) of onnxruntime vs PyTorch over `inputs`, the
-    onnxruntime outputs, and the median onnxruntime time per frame in ms (2 threads)."""
+    """Max abs differences (pose, volume) of onnxruntime vs PyTorch over `inputs`, PyTorch's
+    outputs (the reference the SDK's parity tests compare with), and the median onnxruntime
+    time per frame in ms (2 threads)."""
     sess = session(path)
     net = net.eval()
     dp = dv = 0.0
@@ -109,7 +110,7 @@ def verify(net, path, inputs, runs=20):
         op, ov = sess.run(None, {"pvh": x})
         dp = max(dp, float(np.abs(op - p.numpy()).max()))
         dv = max(dv, float(np.abs(ov - v.numpy()).max()))
-        outs.append((op, ov))
+        outs.append((p.numpy(), v.numpy()))
     times = []
     for _ in range(runs):
         t = time.perf_counter()

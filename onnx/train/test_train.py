@@ -19,18 +19,19 @@ try:
     import torch  # noqa: F401
     import data
     import export
+    import lstm
     import train
 except ImportError:
     torch = None
 
 
-def synth(out, split, frames, seed):
+def synth(out, split, frames, seed, *extra):
     """Run `pvhpose synth`; False if the binary is not built."""
     for build in ("release", "debug"):
         exe = os.path.join(data.REPO, "target", build, "pvhpose")
         if os.path.exists(exe):
             subprocess.run([exe, "synth", "--rig", "ring8", "--split", split, "--frames", str(frames),
-                            "--seed", str(seed), "--out", out, "--truth", "64", "--shard-size", "8"],
+                            "--seed", str(seed), "--out", out, "--truth", "64", "--shard-size", "8", *extra],
                            check=True, capture_output=True, cwd=data.REPO)
             return True
     return False
@@ -72,7 +73,10 @@ class TrainTest(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         t = cls.tmp.name
         cls.train_dir, cls.val_dir = os.path.join(t, "train"), os.path.join(t, "val")
-        if not (synth(cls.train_dir, "train", 16, 1) and synth(cls.val_dir, "validation", 8, 2)):
+        cls.seq_dir = os.path.join(t, "seq")
+        if not (synth(cls.train_dir, "train", 16, 1) and synth(cls.val_dir, "validation", 8, 2)
+                and synth(cls.seq_dir, "train", 16, 3, "--sequence", "8")):
+            cls.seq_dir = None
             fake(cls.train_dir, "train", 16, 1)
             fake(cls.val_dir, "validation", 8, 2)
 
@@ -124,7 +128,32 @@ class TrainTest(unittest.TestCase):
         self.assertEqual(json.loads(meta["pvhpose.training_data"])[0]["split"], "train")
         pose, vol = sess.run(None, {"pvh": np.load(os.path.join(golden, "sample0_input.npy"))})
         self.assertEqual(vol.shape, (1, 1, 32, 32, 32))
-        np.testing.assert_allclose(pose, np.load(os.path.join(golden, "sample0_pose.npy")), atol=1e-6)
+        np.testing.assert_allclose(pose, np.load(os.path.join(golden, "sample0_pose.npy")), atol=1e-5)
+
+        if self.seq_dir is None:
+            self.skipTest("the LSTM part needs the pvhpose binary (sequence data)")
+        preds = os.path.join(t, "seq.npz")
+        lstm.main(["predict", "--ckpt", os.path.join(full, "last.pt"), "--data", self.seq_dir, "--out", preds])
+        z = np.load(preds)
+        self.assertEqual((z["raw"].shape, int(z["seq_len"])), ((16, 26, 3), 8))
+        x, y = lstm.windows(z["raw"], z["truth"], z["center"], 8)
+        np.testing.assert_array_equal(x[0, 0], x[0, 4])  # a track's start repeats its first pose
+        shift = np.tile(z["raw"][8, 0] + z["center"][8] - z["raw"][9, 0] - z["center"][9], 26)
+        np.testing.assert_allclose(x[9, :4], x[8, 1:] + shift, atol=1e-6)  # one frame on, re-centred
+        run = os.path.join(t, "lstm")
+        lstm.main(["train", "--train", preds, "--val", preds, "--out", run, "--epochs", "30", "--batch", "4",
+                   "--hidden", "16"])
+        with open(os.path.join(run, "log.json")) as f:
+            log = json.load(f)
+        self.assertLess(log[-1]["loss"], log[0]["loss"])
+        onnx_path = os.path.join(t, "lstm.onnx")
+        lstm.main(["export", "--ckpt", os.path.join(run, "best.pt"), "--out", onnx_path, "--val", preds,
+                   "--golden", os.path.join(t, "golden-lstm")])
+        sess = export.session(onnx_path)
+        meta = sess.get_modelmeta().custom_metadata_map
+        self.assertEqual((meta["pvhpose.profile"], meta["pvhpose.lookback"]), ("lstm", "5"))
+        out = sess.run(None, {"poses": np.load(os.path.join(t, "golden-lstm", "sample0_poses.npy"))})[0]
+        self.assertEqual(out.shape, (1, 78))
 
 
 if __name__ == "__main__":

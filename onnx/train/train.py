@@ -40,6 +40,8 @@ def parse(argv=None):
     ap.add_argument("--val", nargs="+", help="validation data set folder(s)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--init", help="encoder-stage checkpoint to initialise the encoder from")
+    ap.add_argument("--init-all", help="checkpoint (e.g. a trained x1) to initialise every layer whose name "
+                    "and shape match from: encoder, bottleneck and the decoder up to 16^3 are shared by x1/x2/x4")
     ap.add_argument("--resume", action="store_true", help="continue from --out/last.pt")
     ap.add_argument("--minutes", type=float, default=10, help="wall-clock budget of this run")
     ap.add_argument("--steps", type=int, help="stop after this many steps in total")
@@ -47,6 +49,9 @@ def parse(argv=None):
     ap.add_argument("--optimizer", default="adam", choices=["adam", "adadelta"])
     ap.add_argument("--lr", type=float, help="default: 1e-3 (Adam), 1.0 (Adadelta)")
     ap.add_argument("--lam", type=float, default=1e-3, help="weight of MSE(pose) in the full stage")
+    ap.add_argument("--cosine-steps", type=int, help="cosine learning-rate decay to --lr-floor x lr over this many "
+                    "steps (then constant); default: constant learning rate")
+    ap.add_argument("--lr-floor", type=float, default=0.05, help="final fraction of the learning rate")
     ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
     ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
     ap.add_argument("--val-samples", type=int, default=256)
@@ -63,6 +68,18 @@ def optimizer(params, a):
     if a.optimizer == "adam":
         return torch.optim.Adam(params, lr=a.lr or 1e-3)
     return torch.optim.Adadelta(params, lr=a.lr or 1.0)
+
+
+def lr_at(a, step):
+    """Learning rate at `step`: constant, or cosine-decayed over --cosine-steps (by step, so a
+    resumed run follows the same schedule)."""
+    base = a.lr or (1e-3 if a.optimizer == "adam" else 1.0)
+    n = getattr(a, "cosine_steps", None)
+    if not n:
+        return base
+    t = min(step / n, 1.0)
+    floor = getattr(a, "lr_floor", 0.05)
+    return base * (floor + (1 - floor) * 0.5 * (1 + np.cos(np.pi * t)))
 
 
 def batches(ds, order, pos, size):
@@ -106,6 +123,17 @@ def load_encoder(net, path):
     net.load_state_dict({**own, **{k: src[k] for k in keys}})
 
 
+def load_matching(net, path):
+    """Copy every tensor of `path`'s model whose name and shape match `net`'s; returns how many."""
+    src = torch.load(path, map_location="cpu", weights_only=False)["model"]
+    own = net.state_dict()
+    hit = {k: v for k, v in src.items() if k in own and own[k].shape == v.shape}
+    if not any(k.startswith("encoder.") for k in hit):
+        raise ValueError(f"{path}: no encoder layer matches this model")
+    net.load_state_dict({**own, **hit})
+    return len(hit), len(own)
+
+
 def main(argv=None):
     a = parse(argv)
     last = os.path.join(a.out, "last.pt")
@@ -137,6 +165,9 @@ def main(argv=None):
         net.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optimizer"])
         step, epoch, pos, elapsed, best = ck["step"], ck["epoch"], ck["pos"], ck["elapsed"], ck["best"]
+    elif getattr(a, "init_all", None):
+        hit, total = load_matching(net, a.init_all)
+        print(f"initialised {hit} of {total} tensors from {a.init_all}", flush=True)
     elif a.init:
         load_encoder(net, a.init)
 
@@ -176,6 +207,8 @@ def main(argv=None):
                 q, v = net(x)
                 lp, lv = F.mse_loss(q, p), F.mse_loss(v, t)
                 loss = lv + a.lam * lp
+            for g in opt.param_groups:
+                g["lr"] = lr_at(a, step)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()

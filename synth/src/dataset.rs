@@ -154,6 +154,7 @@ fn write_manifest(
         "edge_m": cfg.edge,
         "box": "centred where the SDK's subject finder (pvhpose::locate, refined) puts the person: occupancy centroid across the up axis, middle of the hull's extent along it; on the body's bounds when not located; plus uniform jitter",
         "jitter_m": cfg.jitter,
+        "sequence": cfg.sequence.map(|q| serde_json::json!({ "len": q.len, "fps": q.fps, "layout": "sample i is frame i % len of sequence i / len" })),
         "placement_radius_m": cfg.placement_radius,
         "combine": format!("{:?}", cfg.combine),
         "faults": serde_json::to_value(cfg.faults).unwrap_or_default(),

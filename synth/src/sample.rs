@@ -22,6 +22,9 @@ use crate::silhouette::RayTable;
 use crate::subject::{self, Subject};
 use crate::{Error, Result};
 
+/// Stream id of the per-sequence draws (far from the per-camera fault streams).
+const SEQUENCE_STREAM: u64 = 1 << 40;
+
 /// How samples are made.
 #[derive(Clone, Debug)]
 pub struct SampleConfig {
@@ -45,6 +48,20 @@ pub struct SampleConfig {
     /// by default: a single camera with a hole or a missing limb then cannot cut the
     /// person apart (with the plain product, 3 % of realistic samples were not found).
     pub combine: Combine,
+    /// Consecutive frames instead of independent ones (for temporal models and
+    /// evaluation with smoothing); `None`: every sample draws its own frame.
+    pub sequence: Option<SequenceConfig>,
+}
+
+/// Samples in runs of `len` consecutive frames at `fps`: sample `i` is frame `i % len`
+/// of sequence `i / len`, which fixes clip, start, subject, yaw and placement; faults and
+/// box jitter stay per frame, as they are in a live feed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SequenceConfig {
+    /// Frames per sequence.
+    pub len: usize,
+    /// Frame rate of the sequence (the clip is resampled to it, nearest frame).
+    pub fps: f64,
 }
 
 impl SampleConfig {
@@ -80,6 +97,15 @@ impl SampleConfig {
                 format!("{}; expected 4..=256 voxels a side", self.input_res),
             ));
         }
+        if let Some(q) = self.sequence {
+            if q.len == 0 || q.len > 100_000 {
+                return Err(Error::arg(
+                    "sequence.len",
+                    format!("{}; expected 1..=100000 frames", q.len),
+                ));
+            }
+            finite_pos("sequence.fps", q.fps, 0.0, 1000.0)?;
+        }
         if self.truth_res.is_empty() || self.truth_res.iter().any(|r| ![32, 64, 128].contains(r)) {
             return Err(Error::arg(
                 "truth_res",
@@ -104,6 +130,7 @@ impl Default for SampleConfig {
             jitter: 0.05,
             placement_radius: 1.0,
             combine: Combine::Robust { tolerate: 1 },
+            sequence: None,
         }
     }
 }
@@ -146,6 +173,8 @@ pub struct PreparedClip {
     pub clip: Clip,
     /// Frames.
     pub frames: Vec<Pose>,
+    /// Frames per second of the source (0 when unknown: one frame).
+    pub fps: f64,
 }
 
 impl PreparedClip {
@@ -173,7 +202,11 @@ impl PreparedClip {
                 q
             })
             .collect();
-        Ok(PreparedClip { clip, frames })
+        Ok(PreparedClip {
+            clip,
+            frames,
+            fps: motion.fps(),
+        })
     }
 }
 
@@ -325,11 +358,28 @@ impl Generator {
             ));
         }
         let mut rng = rng_for(self.seed, &[self.split.id(), index]);
-        let (ci, fi) = self.weights[rng.random_range(0..self.weights.len())];
-        let subject = &self.subjects[rng.random_range(0..self.subjects.len())];
-        let yaw = rng.random_range(0.0..std::f32::consts::TAU);
-        let r = self.config.placement_radius * rng.random::<f64>().sqrt();
-        let a = rng.random_range(0.0..std::f64::consts::TAU);
+        let draw = |rng: &mut rand_pcg::Pcg64Mcg| {
+            let (ci, fi) = self.weights[rng.random_range(0..self.weights.len())];
+            let subject = &self.subjects[rng.random_range(0..self.subjects.len())];
+            let yaw = rng.random_range(0.0..std::f32::consts::TAU);
+            let r = self.config.placement_radius * rng.random::<f64>().sqrt();
+            let a = rng.random_range(0.0..std::f64::consts::TAU);
+            (ci, fi, subject, yaw, r, a)
+        };
+        let (mut ci, mut fi, mut subject, mut yaw, mut r, mut a) = draw(&mut rng);
+        if let Some(q) = self.config.sequence {
+            // The sequence's own draw; the per-sample stream above still drives faults
+            // and jitter. The start is moved back so the whole run fits in the clip.
+            let (seq, k) = (index / q.len as u64, index % q.len as u64);
+            let mut srng = rng_for(self.seed, &[self.split.id(), SEQUENCE_STREAM, seq]);
+            (ci, fi, subject, yaw, r, a) = draw(&mut srng);
+            let clip = &self.clips[ci as usize];
+            let step = if clip.fps > 0.0 { clip.fps / q.fps } else { 0.0 };
+            let last = clip.frames.len() as u32 - 1;
+            let span = ((q.len - 1) as f64 * step).round() as u32;
+            let start = fi.min(last.saturating_sub(span));
+            fi = (start + (k as f64 * step).round() as u32).min(last);
+        }
         let centre = self.rig.look_at_point();
         let offset = Vector3::new(centre.x + r * a.cos(), centre.y + r * a.sin(), 0.0);
 
