@@ -42,9 +42,9 @@ POSE_DIM = 78
 
 
 class PoseLSTM(nn.Module):
-    def __init__(self, hidden=256, layers=2):
+    def __init__(self, hidden=256, layers=2, dropout=0.0):
         super().__init__()
-        self.lstm = nn.LSTM(POSE_DIM, hidden, layers, batch_first=True)
+        self.lstm = nn.LSTM(POSE_DIM, hidden, layers, batch_first=True, dropout=dropout)
         self.out = nn.Linear(hidden, POSE_DIM)
         nn.init.zeros_(self.out.weight)
         nn.init.zeros_(self.out.bias)
@@ -130,8 +130,8 @@ def cmd_train(a):
     torch.manual_seed(a.seed)
     xt, yt, scale = load_windows(a.train)
     xv, yv, _ = load_windows(a.val)
-    net = PoseLSTM(a.hidden, a.layers)
-    opt = torch.optim.Adam(net.parameters(), lr=a.lr)
+    net = PoseLSTM(a.hidden, a.layers, a.dropout)
+    opt = torch.optim.AdamW(net.parameters(), lr=a.lr, weight_decay=a.weight_decay)
     os.makedirs(a.out, exist_ok=True)
     with torch.no_grad():
         raw_v = mpjpe_mm(xv[:, -1], yv, scale)
@@ -149,7 +149,17 @@ def cmd_train(a):
         losses = []
         for s in range(0, len(order) - a.batch + 1, a.batch):
             i = torch.from_numpy(order[s:s + a.batch])
-            loss = nn.functional.mse_loss(net(xt[i]), yt[i])
+            x, y = xt[i], yt[i]
+            if a.rot_aug:  # the frame is translation-free; a random turn about z adds headings
+                ang = torch.from_numpy(rng.uniform(0, 2 * np.pi, len(i))).float()
+                c, sn = torch.cos(ang)[:, None], torch.sin(ang)[:, None]
+                x, y = x.reshape(len(i), LOOKBACK, 26, 3).clone(), y.reshape(len(i), 26, 3).clone()
+                x0, x1 = x[..., 0].clone(), x[..., 1].clone()
+                x[..., 0], x[..., 1] = c[:, None] * x0 - sn[:, None] * x1, sn[:, None] * x0 + c[:, None] * x1
+                y0, y1 = y[..., 0].clone(), y[..., 1].clone()
+                y[..., 0], y[..., 1] = c * y0 - sn * y1, sn * y0 + c * y1
+                x, y = x.reshape(len(i), LOOKBACK, POSE_DIM), y.reshape(len(i), POSE_DIM)
+            loss = nn.functional.mse_loss(net(x), y)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
@@ -241,6 +251,9 @@ def main(argv=None):
     t.add_argument("--hidden", type=int, default=256)
     t.add_argument("--layers", type=int, default=2)
     t.add_argument("--lr", type=float, default=1e-3)
+    t.add_argument("--dropout", type=float, default=0.2, help="between the LSTM layers")
+    t.add_argument("--weight-decay", type=float, default=1e-2)
+    t.add_argument("--rot-aug", type=int, default=1, help="random rotation about z per window (0/1)")
     t.add_argument("--batch", type=int, default=64)
     t.add_argument("--epochs", type=int, default=60)
     t.add_argument("--minutes", type=float, default=10)
