@@ -68,6 +68,55 @@ pub enum Error {
         /// What was wrong, and what was expected.
         problem: String,
     },
+    /// A network file is unusable: not ONNX, damaged, without pvhpose's metadata, or with
+    /// metadata that contradicts itself or the graph.
+    #[error("model {origin}: {problem}")]
+    InvalidModel {
+        /// Where the model came from: its path, `bundled pvhpose-x1.onnx`, or `<memory>`.
+        origin: String,
+        /// What was wrong, and what was expected.
+        problem: String,
+    },
+    /// A valid model that is not the one the caller needs (another kind, scale, grid size or
+    /// box edge).
+    #[error("model {origin} does not fit: {problem}")]
+    ModelMismatch {
+        /// Where the model came from.
+        origin: String,
+        /// What the model has, and what was expected.
+        problem: String,
+    },
+    /// A network backend could not load or run a model that passed validation, or is not
+    /// built into this library.
+    #[error("{backend} backend, model {origin}: {problem}")]
+    Backend {
+        /// `tract` or `ort`.
+        backend: &'static str,
+        /// Where the model came from.
+        origin: String,
+        /// What failed, and what was expected.
+        problem: String,
+    },
+    /// The onnxruntime shared library is not given, missing, not a library, or too old.
+    #[error("onnxruntime library {library}: {problem}")]
+    OrtLibrary {
+        /// The path tried, or how it was looked for when none was given.
+        library: String,
+        /// What was wrong, and what was expected.
+        problem: String,
+    },
+    /// A buffer handed to a network has the wrong number of values.
+    #[error("model {origin}: {tensor}: expected {expected} f32 values, got {got}")]
+    TensorLength {
+        /// Where the model came from.
+        origin: String,
+        /// Which tensor, with its name and shape, e.g. ``input `pvh` [1, 1, 32, 32, 32]``.
+        tensor: String,
+        /// Values the model's tensor holds.
+        expected: usize,
+        /// Values in the buffer given.
+        got: usize,
+    },
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

@@ -21,22 +21,32 @@
 
 #![deny(missing_docs)]
 
+pub mod backend;
 pub mod background;
+#[cfg(feature = "bundled-models")]
+pub mod bundled;
 pub mod calib;
 pub mod camera;
+pub mod engine;
 pub mod error;
+pub mod ffi;
 pub mod grid;
 pub mod locate;
 pub mod matte;
+pub mod model;
 pub mod pvh;
 pub mod resample;
 pub mod rig;
 pub mod skeleton;
+pub mod track;
 
+pub use backend::{BackendKind, BackendOptions, ModelSource, Network};
 pub use camera::{Camera, Distortion, Intrinsics, Ray};
+pub use engine::{Engine, EngineOptions, Frame, Models, Person};
 pub use error::{Error, Result};
 pub use grid::{Grid, Volume};
 pub use matte::{Matte, MatteView, PixelFormat};
+pub use model::{ModelInfo, ModelKind};
 pub use pvh::{Combine, PvhBuilder, PvhOptions};
 pub use rig::{Aabb, Axis, Rig, UpAxis};
 

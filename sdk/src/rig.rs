@@ -138,6 +138,13 @@ impl Aabb {
     pub fn contains(&self, p: &Point3<f64>) -> bool {
         (0..3).all(|i| p[i] >= self.min[i] && p[i] <= self.max[i])
     }
+    /// The box grown by `margin` metres on every side.
+    pub fn expanded(&self, margin: f64) -> Aabb {
+        Aabb {
+            min: self.min.map(|v| v - margin),
+            max: self.max.map(|v| v + margin),
+        }
+    }
     fn validate(&self) -> Result<()> {
         for i in 0..3 {
             if !self.min[i].is_finite() || !self.max[i].is_finite() || self.min[i] >= self.max[i] {
@@ -151,6 +158,17 @@ impl Aabb {
             }
         }
         Ok(())
+    }
+}
+
+impl std::fmt::Display for Aabb {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let [a, b, c] = self.min;
+        let [d, e, g] = self.max;
+        write!(
+            f,
+            "[{a:.2}, {d:.2}] x [{b:.2}, {e:.2}] x [{c:.2}, {g:.2}] m"
+        )
     }
 }
 

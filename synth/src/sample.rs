@@ -374,7 +374,11 @@ impl Generator {
             let mut srng = rng_for(self.seed, &[self.split.id(), SEQUENCE_STREAM, seq]);
             (ci, fi, subject, yaw, r, a) = draw(&mut srng);
             let clip = &self.clips[ci as usize];
-            let step = if clip.fps > 0.0 { clip.fps / q.fps } else { 0.0 };
+            let step = if clip.fps > 0.0 {
+                clip.fps / q.fps
+            } else {
+                0.0
+            };
             let last = clip.frames.len() as u32 - 1;
             let span = ((q.len - 1) as f64 * step).round() as u32;
             let start = fi.min(last.saturating_sub(span));

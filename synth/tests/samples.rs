@@ -9,7 +9,7 @@ use pvhpose_synth::dataset::{self, DatasetOptions};
 use pvhpose_synth::faults::FaultProfile;
 use pvhpose_synth::library::{self, Split};
 use pvhpose_synth::rigs;
-use pvhpose_synth::sample::{Generator, SampleConfig};
+use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
 
 fn mocap() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/mocap")
@@ -234,4 +234,52 @@ fn bad_input_fails_cleanly() {
     );
     let _ = std::fs::remove_dir_all(&lib);
     let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn sequences_are_consecutive_frames_of_one_clip_and_subject() {
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&mocap(), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        faults: FaultProfile::none(),
+        truth_res: vec![32],
+        sequence: Some(SequenceConfig { len: 4, fps: 30.0 }),
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 5, cfg).unwrap();
+    let samples = dataset::make_range(&gen, 0..8, false).unwrap();
+    let mut runs_differ = false;
+    for run in samples.chunks(4) {
+        let clip = &gen.clips()[run[0].clip as usize];
+        let step = clip.fps / 30.0;
+        for (k, s) in run.iter().enumerate() {
+            assert_eq!(
+                (s.clip, s.subject, s.yaw),
+                (run[0].clip, run[0].subject, run[0].yaw)
+            );
+            let want = run[0].frame + (k as f64 * step).round() as u32;
+            assert_eq!(s.frame, want.min(clip.frames.len() as u32 - 1));
+        }
+        // Motion between frames a 30th of a second apart: a few centimetres, not a jump.
+        for w in run.windows(2) {
+            let d = (0..3)
+                .map(|a| (w[1].joints_world[0][a] - w[0].joints_world[0][a]).powi(2))
+                .sum::<f32>()
+                .sqrt();
+            assert!(d < 0.2, "pelvis moved {d} m in one frame");
+        }
+        runs_differ |= run[0].clip != samples[0].clip
+            || run[0].frame != samples[0].frame
+            || run[0].yaw != samples[0].yaw;
+    }
+    assert!(runs_differ, "the second run must be a new draw");
+    let bad = SampleConfig {
+        sequence: Some(SequenceConfig { len: 0, fps: 30.0 }),
+        ..Default::default()
+    };
+    let clips = dataset::load_clips(&mocap(), Split::TestUnseen).unwrap();
+    let e = Generator::new(&rig, clips, Split::TestUnseen, 5, bad)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("sequence.len"), "{e}");
 }

@@ -1,0 +1,562 @@
+//! The streaming pipeline an integrator calls every frame: mattes (or images and clean
+//! plates) in; for each person a stable track id, the 26 joints in world metres (raw and
+//! LSTM-smoothed) and the up-scaled volume with its grid-to-world transform out.
+//!
+//! ```text
+//! mattes ─> locate (or the caller's boxes) ─> per person: PVH 32^3 ─> autoencoder
+//!        ─> pose (box frame -> world) + volume (32n)^3 ─> track ─> LSTM over 5 poses
+//! ```
+//!
+//! Everything a frame needs is allocated in [`Engine::new`]; in the steady state a frame
+//! allocates nothing on the heap on the matte path (tested with a counting allocator),
+//! as long as the backend does not (see [`crate::backend`]). People are processed one
+//! after the other at batch 1, the size tract is fast at.
+//!
+//! # Threads
+//!
+//! `Engine` is [`Send`]: move it to the thread that runs the camera loop. It is not
+//! `Sync` and [`Engine::process`] takes `&mut self`: one frame at a time per engine. For
+//! several rigs or streams, make one engine each (they share nothing but, for tract, the
+//! process-wide matrix-multiply thread pool). The PVH runs on the engine's own rayon pool
+//! of [`EngineOptions::threads`] threads; the network's threads are the backend's.
+
+use std::path::PathBuf;
+
+use nalgebra::{Point3, Vector3};
+
+use crate::backend::{self, BackendOptions, Network};
+use crate::background::{BackgroundOptions, BackgroundSubtractor, CleanPlate, RgbImage};
+use crate::error::{Error, Result};
+use crate::grid::Grid;
+use crate::locate::{LocateOptions, Locator, Subject};
+use crate::matte::MatteView;
+use crate::model::ModelInfo;
+use crate::pvh::{Combine, PvhBuilder, PvhOptions};
+use crate::rig::Rig;
+use crate::skeleton::{Pose, NUM_JOINTS};
+use crate::track::{Tracker, HISTORY};
+
+/// Voxels a side of the networks' input.
+pub const INPUT_RES: usize = 32;
+
+/// Where the engine's networks come from.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum Models {
+    /// The models compiled into the library (Cargo feature `bundled-models`, on by
+    /// default): no files to manage.
+    #[default]
+    Bundled,
+    /// A folder holding `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx`, as `onnx/`.
+    Dir(PathBuf),
+    /// Explicit files (the LSTM may be absent when smoothing is off).
+    Files {
+        /// The autoencoder for the configured scale.
+        autoencoder: PathBuf,
+        /// The temporal LSTM.
+        lstm: Option<PathBuf>,
+    },
+}
+
+/// How the engine is set up. `Default` gives x2, tract, the bundled models, smoothing on,
+/// two threads.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EngineOptions {
+    /// Up-scaling of the output volume: 1, 2 or 4 (32^3, 64^3 or 128^3).
+    pub scale: usize,
+    /// Where the networks come from.
+    pub models: Models,
+    /// Which backend runs them, with how many threads.
+    pub backend: BackendOptions,
+    /// Temporal smoothing by the LSTM (per track).
+    pub smoothing: bool,
+    /// Threads for the PVH and the subject search (the engine's own pool).
+    pub threads: usize,
+    /// How views are combined in the PVH. Robust with one tolerated view by default, as
+    /// the models were trained: one camera with a hole cannot cut a limb off.
+    pub combine: Combine,
+    /// Subject search (used when the frame brings no boxes). Its box edge must be the
+    /// models' (`pvhpose.edge_m`), which the engine checks.
+    pub locate: LocateOptions,
+    /// Most people processed per frame (largest first); each costs one network run.
+    pub max_people: usize,
+    /// A person is the same track when their box centre moved less than this, metres,
+    /// since the last frame.
+    pub track_radius: f64,
+    /// Background subtraction for [`Engine::process_images`].
+    pub background: BackgroundOptions,
+}
+
+impl Default for EngineOptions {
+    fn default() -> Self {
+        EngineOptions {
+            scale: 2,
+            models: Models::Bundled,
+            backend: BackendOptions::default(),
+            smoothing: true,
+            threads: 2,
+            combine: Combine::Robust { tolerate: 1 },
+            locate: LocateOptions::default(),
+            max_people: 4,
+            track_radius: 0.5,
+            background: BackgroundOptions::default(),
+        }
+    }
+}
+
+/// One frame: a matte per rig camera, in rig order, and optionally the people's box
+/// centres from the integrator's own tracker (world metres); without them the engine
+/// finds the people itself.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame<'a> {
+    /// Foreground probability per camera.
+    pub mattes: &'a [MatteView<'a>],
+    /// Box centres, world metres (each inside the rig's capture volume).
+    pub subjects: Option<&'a [Point3<f64>]>,
+}
+
+impl<'a> Frame<'a> {
+    /// A frame of mattes; the engine finds the people.
+    pub fn new(mattes: &'a [MatteView<'a>]) -> Frame<'a> {
+        Frame {
+            mattes,
+            subjects: None,
+        }
+    }
+
+    /// The same frame with the people's box centres given.
+    pub fn with_subjects(self, subjects: &'a [Point3<f64>]) -> Frame<'a> {
+        Frame {
+            subjects: Some(subjects),
+            ..self
+        }
+    }
+}
+
+/// One person's result. Owned by the engine and overwritten by the next frame.
+#[derive(Clone, Debug)]
+pub struct Person {
+    /// Stable across frames while the person stays in view (see [`crate::track`]).
+    pub track_id: u64,
+    /// Frames this track has been seen in, this one included.
+    pub frames_tracked: u64,
+    /// The engine's estimate: the smoothed pose when smoothing is on, else the raw one.
+    pub joints: Pose,
+    /// The autoencoder's pose, world metres.
+    pub joints_raw: Pose,
+    /// The LSTM's pose, world metres (None with smoothing off).
+    pub joints_smoothed: Option<Pose>,
+    /// The network's input box: 32^3 over [`EngineOptions::locate`]'s box edge.
+    pub grid: Grid,
+    /// The volume's grid: the same box at (32 x scale)^3.
+    pub volume_grid: Grid,
+    volume: Vec<f32>,
+}
+
+impl Person {
+    /// Occupancy in `[0, 1]` on [`Person::volume_grid`], `[k][j][i]` (z slowest).
+    pub fn volume(&self) -> &[f32] {
+        &self.volume
+    }
+
+    /// The volume as a 3-D view `[k][j][i]`.
+    pub fn volume_view(&self) -> ndarray::ArrayView3<'_, f32> {
+        let n = self.volume_grid.res();
+        ndarray::ArrayView3::from_shape((n, n, n), &self.volume)
+            .expect("the engine allocates res^3 values for every person's volume")
+    }
+}
+
+/// The per-frame pipeline. See the module docs.
+pub struct Engine {
+    rig: Rig,
+    opts: EngineOptions,
+    pool: rayon::ThreadPool,
+    pvh: PvhBuilder,
+    locator: Locator,
+    net: Box<dyn Network>,
+    lstm: Option<Box<dyn Network>>,
+    info: ModelInfo,
+    pose_scale: f64,
+    edge: f64,
+    found: Vec<Subject>,
+    centers: Vec<Point3<f64>>,
+    input: Vec<f32>,
+    pose_out: Vec<f32>,
+    lstm_in: Vec<f32>,
+    lstm_out: Vec<f32>,
+    people: Vec<Person>,
+    count: usize,
+    tracker: Tracker,
+    subtractor: BackgroundSubtractor,
+    bg_mattes: Vec<Vec<f32>>,
+}
+
+impl Engine {
+    /// Load and check the models for `rig` and prepare every buffer a frame needs.
+    pub fn new(rig: &Rig, options: EngineOptions) -> Result<Engine> {
+        let o = &options;
+        if ![1, 2, 4].contains(&o.scale) {
+            return Err(Error::arg(
+                "scale",
+                format!("{}; expected 1, 2 or 4", o.scale),
+            ));
+        }
+        if o.max_people == 0 || o.max_people > 64 {
+            return Err(Error::arg(
+                "max_people",
+                format!("{}; expected 1..=64", o.max_people),
+            ));
+        }
+        if !(o.track_radius.is_finite() && o.track_radius > 0.0) {
+            return Err(Error::arg(
+                "track_radius",
+                format!("{}; expected metres > 0", o.track_radius),
+            ));
+        }
+        if o.threads == 0 || o.threads > 256 {
+            return Err(Error::arg(
+                "threads",
+                format!("{}; expected 1..=256", o.threads),
+            ));
+        }
+        let (net, lstm) = load_models(o)?;
+        let info = net.info().clone();
+        info.expect_autoencoder(o.scale as u32, INPUT_RES, o.locate.box_edge as f32)?;
+        if let Some(l) = &lstm {
+            l.info().expect_lstm(HISTORY)?;
+            let (a, b) = (l.info().pose_scale_m(), info.pose_scale_m());
+            if (a - b).abs() > 1e-6 {
+                return Err(Error::ModelMismatch {
+                    origin: l.info().origin().to_string(),
+                    problem: format!(
+                        "pose scale {a} m; expected the autoencoder's {b} m (a pair trained together)"
+                    ),
+                });
+            }
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(o.threads)
+            .thread_name(|i| format!("pvhpose-{i}"))
+            .build()
+            .map_err(|e| Error::arg("threads", format!("cannot start the pool: {e}")))?;
+        let pvh = PvhBuilder::new(
+            rig,
+            PvhOptions {
+                combine: o.combine,
+                min_views: 2.min(rig.len()),
+                threads: o.threads,
+            },
+        )?;
+        let locator = Locator::new(rig, pvh.clone(), o.locate)?;
+        let edge = o.locate.box_edge;
+        let out_res = INPUT_RES * o.scale;
+        let placeholder = Grid::for_rig(rig, rig.look_at_point(), edge, INPUT_RES)?;
+        let people = (0..o.max_people)
+            .map(|_| {
+                Ok(Person {
+                    track_id: 0,
+                    frames_tracked: 0,
+                    joints: [[0.0; 3]; NUM_JOINTS],
+                    joints_raw: [[0.0; 3]; NUM_JOINTS],
+                    joints_smoothed: None,
+                    grid: placeholder,
+                    volume_grid: placeholder.with_res(out_res)?,
+                    volume: vec![0.0; out_res.pow(3)],
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let bg_mattes = rig
+            .cameras()
+            .iter()
+            .map(|c| vec![0.0; c.width() as usize * c.height() as usize])
+            .collect();
+        Ok(Engine {
+            rig: rig.clone(),
+            pose_scale: info.pose_scale_m() as f64,
+            info,
+            pool,
+            pvh,
+            locator,
+            net,
+            lstm,
+            edge,
+            found: Vec::with_capacity(64),
+            centers: Vec::with_capacity(o.max_people),
+            input: vec![0.0; INPUT_RES.pow(3)],
+            pose_out: vec![0.0; NUM_JOINTS * 3],
+            lstm_in: vec![0.0; HISTORY * NUM_JOINTS * 3],
+            lstm_out: vec![0.0; NUM_JOINTS * 3],
+            people,
+            count: 0,
+            tracker: Tracker::new(o.max_people, o.track_radius),
+            subtractor: BackgroundSubtractor::new(o.background.clone())?,
+            bg_mattes,
+            opts: options,
+        })
+    }
+
+    /// The rig.
+    pub fn rig(&self) -> &Rig {
+        &self.rig
+    }
+
+    /// The options in use.
+    pub fn options(&self) -> &EngineOptions {
+        &self.opts
+    }
+
+    /// What the autoencoder says about itself.
+    pub fn model_info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    /// The results of the last successful frame.
+    pub fn people(&self) -> &[Person] {
+        &self.people[..self.count]
+    }
+
+    /// End every track (e.g. after a cut in the video): the next frame starts afresh.
+    pub fn reset(&mut self) {
+        self.tracker.clear();
+        self.count = 0;
+    }
+
+    /// Process one frame. Returns the people found (largest first, at most
+    /// [`EngineOptions::max_people`]); an empty slice when nobody is there.
+    ///
+    /// Bad input (wrong number of mattes, a matte that does not fit its camera, NaN, a
+    /// box centre outside the capture volume) is an error; the engine's tracks are then
+    /// left as they were and the next frame may proceed.
+    pub fn process(&mut self, frame: &Frame<'_>) -> Result<&[Person]> {
+        self.count = 0;
+        self.pvh.check_mattes(frame.mattes)?;
+        self.centers.clear();
+        match frame.subjects {
+            Some(list) => {
+                let vol = self.rig.capture_volume();
+                for (i, c) in list.iter().enumerate() {
+                    if !c.coords.iter().all(|v| v.is_finite()) {
+                        return Err(Error::arg(
+                            "subjects",
+                            format!("box centre {i} is not finite; expected world metres"),
+                        ));
+                    }
+                    if !vol.expanded(self.edge * 0.5).contains(c) {
+                        return Err(Error::arg(
+                            "subjects",
+                            format!(
+                                "box centre {i} at ({:.2}, {:.2}, {:.2}) m is outside the capture \
+                                 volume {vol}; expected a point within half a box of it",
+                                c.x, c.y, c.z
+                            ),
+                        ));
+                    }
+                    if self.centers.len() < self.opts.max_people {
+                        self.centers.push(*c);
+                    }
+                }
+            }
+            None => {
+                let (locator, found) = (&mut self.locator, &mut self.found);
+                self.pool.install(|| locator.find(frame.mattes, found))?;
+                self.centers.extend(
+                    self.found
+                        .iter()
+                        .take(self.opts.max_people)
+                        .map(|s| s.center),
+                );
+            }
+        }
+        for p in 0..self.centers.len() {
+            self.run_person(p, frame.mattes)?;
+        }
+        // Only now, with every person computed, do the tracks move on.
+        let n = self.centers.len();
+        self.tracker.update(
+            self.centers
+                .iter()
+                .zip(&self.people[..n])
+                .map(|(c, p)| (*c, &p.joints_raw)),
+        );
+        for p in 0..n {
+            self.smooth(p)?;
+        }
+        self.count = n;
+        Ok(&self.people[..n])
+    }
+
+    /// [`Engine::process`] on colour images: each is background-subtracted against its
+    /// camera's clean plate (both in rig order) into the engine's own matte buffers.
+    pub fn process_images(
+        &mut self,
+        images: &[RgbImage<'_>],
+        plates: &[CleanPlate],
+        subjects: Option<&[Point3<f64>]>,
+    ) -> Result<&[Person]> {
+        let n = self.rig.len();
+        if images.len() != n || plates.len() != n {
+            return Err(Error::MatteCount {
+                expected: n,
+                got: if images.len() != n {
+                    images.len()
+                } else {
+                    plates.len()
+                },
+            });
+        }
+        for (k, cam) in self.rig.cameras().iter().enumerate() {
+            if plates[k].width() != cam.width() || plates[k].height() != cam.height() {
+                return Err(Error::InvalidImage {
+                    camera: cam.name().to_string(),
+                    problem: format!(
+                        "clean plate is {}x{}; expected the camera's {}x{}",
+                        plates[k].width(),
+                        plates[k].height(),
+                        cam.width(),
+                        cam.height()
+                    ),
+                });
+            }
+            self.subtractor
+                .subtract(&plates[k], images[k], &mut self.bg_mattes[k])?;
+        }
+        let mattes = std::mem::take(&mut self.bg_mattes);
+        let result = (|| {
+            let views = self
+                .rig
+                .cameras()
+                .iter()
+                .zip(&mattes)
+                .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize))
+                .collect::<Result<smallvec::SmallVec<[MatteView<'_>; 32]>>>()?;
+            let frame = Frame {
+                mattes: &views,
+                subjects,
+            };
+            self.process(&frame).map(|p| p.len())
+        })();
+        self.bg_mattes = mattes;
+        result.map(|n| &self.people[..n])
+    }
+
+    /// PVH and network for person slot `p` (box centre `self.centers[p]`).
+    fn run_person(&mut self, p: usize, mattes: &[MatteView<'_>]) -> Result<()> {
+        let grid = Grid::for_rig(&self.rig, self.centers[p], self.edge, INPUT_RES)?;
+        let (pvh, input) = (&self.pvh, &mut self.input);
+        self.pool.install(|| pvh.build_into(&grid, mattes, input))?;
+        let person = &mut self.people[p];
+        self.net.run(
+            &self.input,
+            &mut [&mut self.pose_out[..], &mut person.volume[..]],
+        )?;
+        for (j, out) in person.joints_raw.iter_mut().enumerate() {
+            let q = &self.pose_out[3 * j..3 * j + 3];
+            let local = Point3::new(q[0] as f64, q[1] as f64, q[2] as f64) * self.pose_scale;
+            let w = grid.grid_to_world(&local);
+            *out = [w.x as f32, w.y as f32, w.z as f32];
+        }
+        person.joints = person.joints_raw;
+        person.joints_smoothed = None;
+        person.grid = grid;
+        person.volume_grid = grid.with_res(INPUT_RES * self.opts.scale)?;
+        Ok(())
+    }
+
+    /// Track bookkeeping and the LSTM for person slot `p` (after the tracker's update).
+    fn smooth(&mut self, p: usize) -> Result<()> {
+        let track = self.tracker.tracks()[p];
+        let person = &mut self.people[p];
+        person.track_id = track.id;
+        person.frames_tracked = track.frames;
+        let Some(lstm) = self.lstm.as_mut() else {
+            return Ok(());
+        };
+        // The LSTM's frame: grid axes, origin at the newest raw pelvis, / pose_scale.
+        let rot = person.grid.rotation();
+        let newest = track.history[HISTORY - 1][0];
+        let origin = Vector3::new(newest[0] as f64, newest[1] as f64, newest[2] as f64);
+        let inv = 1.0 / self.pose_scale;
+        for (t, pose) in track.history.iter().enumerate() {
+            for (j, q) in pose.iter().enumerate() {
+                let w = Vector3::new(q[0] as f64, q[1] as f64, q[2] as f64) - origin;
+                let l = rot.inverse_transform_vector(&w) * inv;
+                let o = (t * NUM_JOINTS + j) * 3;
+                self.lstm_in[o] = l.x as f32;
+                self.lstm_in[o + 1] = l.y as f32;
+                self.lstm_in[o + 2] = l.z as f32;
+            }
+        }
+        lstm.run(&self.lstm_in, &mut [&mut self.lstm_out[..]])?;
+        let mut smoothed = [[0.0f32; 3]; NUM_JOINTS];
+        for (j, s) in smoothed.iter_mut().enumerate() {
+            let q = &self.lstm_out[3 * j..3 * j + 3];
+            let l = Vector3::new(q[0] as f64, q[1] as f64, q[2] as f64) * self.pose_scale;
+            let w = rot * l + origin;
+            *s = [w.x as f32, w.y as f32, w.z as f32];
+        }
+        person.joints_smoothed = Some(smoothed);
+        person.joints = smoothed;
+        Ok(())
+    }
+}
+
+/// An autoencoder and, with smoothing on, the LSTM.
+type Loaded = (Box<dyn Network>, Option<Box<dyn Network>>);
+
+/// The networks for `o`: (autoencoder, LSTM when smoothing is on).
+fn load_models(o: &EngineOptions) -> Result<Loaded> {
+    let scale = o.scale as u32;
+    match &o.models {
+        Models::Bundled => bundled_models(o, scale),
+        Models::Dir(d) => {
+            let ae = backend::load(&d.join(format!("pvhpose-x{scale}.onnx")), &o.backend)?;
+            let lstm = if o.smoothing {
+                Some(backend::load(&d.join("pvhpose-lstm.onnx"), &o.backend)?)
+            } else {
+                None
+            };
+            Ok((ae, lstm))
+        }
+        Models::Files { autoencoder, lstm } => {
+            let ae = backend::load(autoencoder, &o.backend)?;
+            let lstm = match (o.smoothing, lstm) {
+                (false, _) => None,
+                (true, Some(p)) => Some(backend::load(p, &o.backend)?),
+                (true, None) => {
+                    return Err(Error::arg(
+                        "models",
+                        "smoothing is on but no LSTM file was given; expected \
+                         Models::Files { lstm: Some(..) } or smoothing off",
+                    ))
+                }
+            };
+            Ok((ae, lstm))
+        }
+    }
+}
+
+#[cfg(feature = "bundled-models")]
+fn bundled_models(o: &EngineOptions, scale: u32) -> Result<Loaded> {
+    let ae = backend::load(
+        crate::bundled::expect_autoencoder(scale)?.source(),
+        &o.backend,
+    )?;
+    let lstm = if o.smoothing {
+        Some(backend::load(
+            crate::bundled::expect_lstm()?.source(),
+            &o.backend,
+        )?)
+    } else {
+        None
+    };
+    Ok((ae, lstm))
+}
+
+#[cfg(not(feature = "bundled-models"))]
+fn bundled_models(_: &EngineOptions, _: u32) -> Result<Loaded> {
+    Err(Error::arg(
+        "models",
+        "this build has no bundled models (Cargo feature `bundled-models` off); expected \
+         Models::Dir or Models::Files",
+    ))
+}

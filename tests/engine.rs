@@ -1,0 +1,245 @@
+//! The engine end to end: a held-out motion clip (a subject and a performance no model
+//! saw in training) filmed by the data engine on `ring8` with realistic matte faults, run
+//! frame by frame through the bundled models; and every kind of bad input, after which the
+//! engine must still work.
+
+use nalgebra::Point3;
+use pvhpose::engine::{Engine, EngineOptions, Frame};
+use pvhpose::skeleton::Pose;
+use pvhpose::{Error, MatteView};
+use pvhpose_synth::dataset;
+use pvhpose_synth::library::Split;
+use pvhpose_synth::rigs;
+use pvhpose_synth::sample::{Generator, Sample, SampleConfig, SequenceConfig};
+use pvhpose_tests::data;
+
+/// The model card's bound for test-unseen (onnx/README.md), with room for a short clip.
+const MPJPE_BOUND_MM: f64 = 100.0;
+
+fn clip_frames(frames: usize) -> (Generator, Vec<Sample>) {
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        sequence: Some(SequenceConfig {
+            len: frames,
+            fps: 30.0,
+        }),
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 11, cfg).unwrap();
+    let samples = dataset::make_range(&gen, 0..frames as u64, true).unwrap();
+    (gen, samples)
+}
+
+fn views<'a>(gen: &Generator, s: &'a Sample) -> Vec<MatteView<'a>> {
+    gen.rig()
+        .cameras()
+        .iter()
+        .zip(s.mattes.as_ref().unwrap())
+        .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize).unwrap())
+        .collect()
+}
+
+fn mpjpe_mm(a: &Pose, b: &Pose) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| {
+            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt() as f64
+        })
+        .sum::<f64>()
+        / a.len() as f64
+        * 1000.0
+}
+
+#[test]
+fn held_out_clip_within_the_model_card_bound_with_stable_tracks() {
+    let (gen, samples) = clip_frames(16);
+    let mut engine = Engine::new(gen.rig(), EngineOptions::default()).unwrap();
+    let (mut raw, mut smooth, mut ids) = (0.0, 0.0, Vec::new());
+    for s in &samples {
+        let v = views(&gen, s);
+        let people = engine.process(&Frame::new(&v)).unwrap();
+        assert_eq!(people.len(), 1, "one person in the scene");
+        let p = &people[0];
+        raw += mpjpe_mm(&p.joints_raw, &s.joints_world);
+        smooth += mpjpe_mm(p.joints_smoothed.as_ref().unwrap(), &s.joints_world);
+        assert_eq!(p.joints, p.joints_smoothed.unwrap());
+        ids.push(p.track_id);
+        // The volume lies in the box the pose came from, at 64^3.
+        assert_eq!(p.volume_grid.res(), 64);
+        assert_eq!(p.volume().len(), 64 * 64 * 64);
+        let occupied: f32 = p.volume().iter().sum::<f32>() / p.volume().len() as f32;
+        assert!(
+            occupied > 0.002 && occupied < 0.2,
+            "mean occupancy {occupied}"
+        );
+        let pelvis = Point3::new(
+            p.joints_raw[0][0] as f64,
+            p.joints_raw[0][1] as f64,
+            p.joints_raw[0][2] as f64,
+        );
+        assert!(p.grid.contains(&pelvis));
+    }
+    let n = samples.len() as f64;
+    let (raw, smooth) = (raw / n, smooth / n);
+    println!("held-out clip, {n} frames: MPJPE raw {raw:.1} mm, smoothed {smooth:.1} mm");
+    assert!(raw < MPJPE_BOUND_MM, "raw MPJPE {raw:.1} mm");
+    assert!(smooth < MPJPE_BOUND_MM, "smoothed MPJPE {smooth:.1} mm");
+    assert!(
+        ids.iter().all(|&i| i == ids[0]),
+        "track id changed: {ids:?}"
+    );
+    // A cut: after reset the same person is a new track.
+    engine.reset();
+    let v = views(&gen, &samples[0]);
+    let p = engine.process(&Frame::new(&v)).unwrap();
+    assert_ne!(p[0].track_id, ids[0]);
+    assert_eq!(p[0].frames_tracked, 1);
+}
+
+#[test]
+fn bad_input_is_an_error_and_the_engine_carries_on() {
+    let (gen, samples) = clip_frames(2);
+    let opts = EngineOptions {
+        scale: 1,
+        ..Default::default()
+    };
+    let mut engine = Engine::new(gen.rig(), opts).unwrap();
+    let good = views(&gen, &samples[0]);
+    let first = engine.process(&Frame::new(&good)).unwrap()[0].track_id;
+    let check_good = |engine: &mut Engine| {
+        let p = engine.process(&Frame::new(&good)).unwrap();
+        assert_eq!(p.len(), 1);
+        assert_eq!(p[0].track_id, first, "the track survives a bad frame");
+    };
+
+    // Wrong number of mattes.
+    let e = engine.process(&Frame::new(&good[..3])).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::MatteCount {
+                expected: 8,
+                got: 3
+            }
+        ),
+        "{e}"
+    );
+    assert!(engine.people().is_empty());
+    check_good(&mut engine);
+
+    // A matte of the wrong size, and one whose stride does not hold its rows.
+    let cam = &gen.rig().cameras()[2];
+    let small = vec![0.0f32; 10 * 10];
+    let mut wrong = good.clone();
+    wrong[2] = MatteView::f32(&small, 10, 10, 10).unwrap();
+    let e = engine.process(&Frame::new(&wrong)).unwrap_err();
+    assert!(
+        matches!(&e, Error::InvalidMatte { camera, .. } if camera == cam.name()),
+        "{e}"
+    );
+    assert!(e.to_string().contains("10x10"), "{e}");
+    let short = vec![0.0f32; (cam.width() * cam.height()) as usize - 1];
+    assert!(
+        MatteView::f32(&short, cam.width(), cam.height(), cam.width() as usize).is_err(),
+        "a buffer one value short of its rows"
+    );
+    check_good(&mut engine);
+
+    // NaN where the person is.
+    let mut nan = samples[0].mattes.as_ref().unwrap()[4].clone();
+    nan.iter_mut()
+        .filter(|v| **v > 0.5)
+        .for_each(|v| *v = f32::NAN);
+    let cam4 = &gen.rig().cameras()[4];
+    let mut bad = good.clone();
+    bad[4] = MatteView::f32(&nan, cam4.width(), cam4.height(), cam4.width() as usize).unwrap();
+    let e = engine.process(&Frame::new(&bad)).unwrap_err();
+    assert!(
+        matches!(&e, Error::InvalidMatte { camera, problem } if camera == cam4.name() && problem.contains("NaN")),
+        "{e}"
+    );
+    check_good(&mut engine);
+
+    // An empty scene: nobody, no error; the track ends.
+    let zeros: Vec<Vec<f32>> = gen
+        .rig()
+        .cameras()
+        .iter()
+        .map(|c| vec![0.0; (c.width() * c.height()) as usize])
+        .collect();
+    let empty: Vec<MatteView> = gen
+        .rig()
+        .cameras()
+        .iter()
+        .zip(&zeros)
+        .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize).unwrap())
+        .collect();
+    assert!(engine.process(&Frame::new(&empty)).unwrap().is_empty());
+    let p = engine.process(&Frame::new(&good)).unwrap();
+    assert_ne!(
+        p[0].track_id, first,
+        "a person after an empty frame is a new track"
+    );
+
+    // Boxes from the caller: one outside the capture volume, one not finite, one where
+    // nobody is (a box partly outside every camera's view still gives a result).
+    let far = [Point3::new(40.0, 0.0, 1.0)];
+    let e = engine
+        .process(&Frame::new(&good).with_subjects(&far))
+        .unwrap_err();
+    assert!(e.to_string().contains("outside the capture volume"), "{e}");
+    let nan_box = [Point3::new(f64::NAN, 0.0, 1.0)];
+    assert!(engine
+        .process(&Frame::new(&good).with_subjects(&nan_box))
+        .is_err());
+    let vol = gen.rig().capture_volume();
+    let corner = [Point3::new(vol.max[0], vol.max[1], vol.max[2])];
+    let p = engine
+        .process(&Frame::new(&good).with_subjects(&corner))
+        .unwrap();
+    assert_eq!(p.len(), 1);
+    assert!(p[0].joints_raw.iter().flatten().all(|v| v.is_finite()));
+    let given = [Point3::from(samples[0].center)];
+    let p = engine
+        .process(&Frame::new(&good).with_subjects(&given))
+        .unwrap();
+    assert!(mpjpe_mm(&p[0].joints_raw, &samples[0].joints_world) < 2.0 * MPJPE_BOUND_MM);
+}
+
+#[test]
+fn options_that_do_not_fit_are_refused() {
+    let rig = rigs::preset("ring8").unwrap();
+    for (opts, what) in [
+        (
+            EngineOptions {
+                scale: 3,
+                ..Default::default()
+            },
+            "scale",
+        ),
+        (
+            EngineOptions {
+                max_people: 0,
+                ..Default::default()
+            },
+            "max_people",
+        ),
+        (
+            EngineOptions {
+                threads: 0,
+                ..Default::default()
+            },
+            "threads",
+        ),
+    ] {
+        let e = Engine::new(&rig, opts).err().unwrap();
+        assert!(e.to_string().contains(what), "{e}");
+    }
+    // A box edge the models were not trained for.
+    let mut opts = EngineOptions::default();
+    opts.locate.box_edge = 3.0;
+    let e = Engine::new(&rig, opts).err().unwrap();
+    assert!(e.to_string().contains("2.2"), "{e}");
+}

@@ -1,0 +1,198 @@
+//! The C ABI from C and C++: ffi-tests/test_api.c (C11) and test_api.cpp (C++17), built
+//! with `-Wall -Wextra -Werror -pedantic` against include/pvhpose.h, linked once against
+//! the shared and once against the static library, run on a held-out clip rendered here
+//! from the bundled motion capture; the C program once more under valgrind (memcheck:
+//! no leak, no invalid access) when valgrind is installed (required with
+//! `PVHPOSE_REQUIRE_VALGRIND=1`, as `.ci/run` sets).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use pvhpose_synth::dataset;
+use pvhpose_synth::library::Split;
+use pvhpose_synth::rigs;
+use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
+use pvhpose_tests::data;
+
+/// The model card's bound for one short test-unseen clip (onnx/README.md).
+const BOUND_MM: f64 = 100.0;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// target/<profile>, where cargo puts libpvhpose.so and libpvhpose.a.
+fn lib_dir() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    // target/<profile>/deps/ffi-<hash>
+    exe.parent().unwrap().parent().unwrap().to_path_buf()
+}
+
+/// The clip, the rig and the bad inputs the programs read.
+fn write_inputs(dir: &Path, frames: usize) {
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        sequence: Some(SequenceConfig {
+            len: frames,
+            fps: 30.0,
+        }),
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 21, cfg).unwrap();
+    let samples = dataset::make_range(&gen, 0..frames as u64, true).unwrap();
+    pvhpose::calib::json::save(gen.rig(), dir.join("rig.json")).unwrap();
+    std::fs::write(
+        dir.join("frames.txt"),
+        format!("{frames} {}\n", gen.rig().len()),
+    )
+    .unwrap();
+    for (f, s) in samples.iter().enumerate() {
+        for (k, m) in s.mattes.as_ref().unwrap().iter().enumerate() {
+            let bytes: Vec<u8> = m.iter().map(|v| (v * 255.0).round() as u8).collect();
+            std::fs::write(dir.join(format!("frame{f}_cam{k}.u8")), bytes).unwrap();
+        }
+        let joints: Vec<String> = s
+            .joints_world
+            .iter()
+            .flatten()
+            .map(|v| format!("{v}"))
+            .collect();
+        std::fs::write(
+            dir.join(format!("frame{f}_joints.txt")),
+            joints.join(" ") + "\n",
+        )
+        .unwrap();
+    }
+    let bad = dir.join("bad-model");
+    std::fs::create_dir_all(&bad).unwrap();
+    let mut model = std::fs::read(root().join("onnx/pvhpose-x2.onnx")).unwrap();
+    model.truncate(model.len() / 3);
+    std::fs::write(bad.join("pvhpose-x2.onnx"), model).unwrap();
+    // A TotalCapture calibration whose first focal length is NaN.
+    std::fs::write(
+        dir.join("nan-calibration.cal"),
+        "1 3\n0 639 0 479\nnan 500 320 240\n0 0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 3\n",
+    )
+    .unwrap();
+}
+
+fn compile(compiler: &str, std: &str, src: &str, out: &Path, link: &[String]) {
+    let mut cmd = Command::new(compiler);
+    cmd.arg(format!("-std={std}"))
+        .args(["-Wall", "-Wextra", "-Werror", "-pedantic", "-O1", "-g"])
+        .arg("-I")
+        .arg(root().join("include"))
+        .arg(root().join("ffi-tests").join(src))
+        .arg("-o")
+        .arg(out)
+        .args(link);
+    let o = cmd.output().unwrap_or_else(|e| panic!("{compiler}: {e}"));
+    assert!(
+        o.status.success(),
+        "{compiler} {src} failed:\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+fn run(program: &Path, dir: &Path, wrapper: &[&str]) -> String {
+    let mut cmd = match wrapper.split_first() {
+        Some((w, rest)) => {
+            let mut c = Command::new(w);
+            c.args(rest).arg(program);
+            c
+        }
+        None => Command::new(program),
+    };
+    let o = cmd
+        .arg(dir)
+        .arg(format!("{BOUND_MM}"))
+        .env("LD_LIBRARY_PATH", lib_dir())
+        .output()
+        .unwrap();
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(
+        o.status.success(),
+        "{} failed ({}):\n{text}",
+        program.display(),
+        o.status
+    );
+    text
+}
+
+#[test]
+fn c_and_cpp_programs_against_the_shared_and_static_library() {
+    let libs = lib_dir();
+    for lib in ["libpvhpose.so", "libpvhpose.a"] {
+        assert!(
+            libs.join(lib).exists(),
+            "{} missing: build the workspace first (cargo test builds it)",
+            libs.join(lib).display()
+        );
+    }
+    let dir = std::env::temp_dir().join(format!("pvhpose-ffi-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    write_inputs(&dir, 4);
+
+    let shared = vec![
+        format!("-L{}", libs.display()),
+        "-lpvhpose".to_string(),
+        "-lm".to_string(),
+    ];
+    let fixed = vec![
+        libs.join("libpvhpose.a").display().to_string(),
+        "-lpthread".into(),
+        "-ldl".into(),
+        "-lm".into(),
+        "-lrt".into(),
+    ];
+    for (link, kind) in [(&shared, "shared"), (&fixed, "static")] {
+        let c = dir.join(format!("test_api_c_{kind}"));
+        compile("cc", "c11", "test_api.c", &c, link);
+        let out = run(&c, &dir, &[]);
+        println!("{kind}: {out}");
+        assert!(out.contains("C: all checks passed"), "{out}");
+        let cpp = dir.join(format!("test_api_cpp_{kind}"));
+        compile("c++", "c++17", "test_api.cpp", &cpp, link);
+        let out = run(&cpp, &dir, &[]);
+        println!("{kind}: {out}");
+        assert!(out.contains("C++: all checks passed"), "{out}");
+    }
+
+    let valgrind = Command::new("valgrind").arg("--version").output().is_ok();
+    if !valgrind {
+        assert!(
+            std::env::var("PVHPOSE_REQUIRE_VALGRIND").as_deref() != Ok("1"),
+            "valgrind is required (PVHPOSE_REQUIRE_VALGRIND=1) but not installed"
+        );
+        println!("valgrind not installed: memcheck run skipped");
+        return;
+    }
+    // Under memcheck: two frames keep it to a minute.
+    let vdir = dir.join("valgrind");
+    std::fs::create_dir_all(&vdir).unwrap();
+    write_inputs(&vdir, 2);
+    let out = run(
+        &dir.join("test_api_c_shared"),
+        &vdir,
+        &[
+            "valgrind",
+            "--error-exitcode=3",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect",
+            "--show-leak-kinds=definite,indirect",
+        ],
+    );
+    assert!(
+        out.contains("ERROR SUMMARY: 0 errors"),
+        "valgrind found errors:\n{out}"
+    );
+    println!("valgrind: clean");
+    let _ = std::fs::remove_dir_all(&dir);
+}
