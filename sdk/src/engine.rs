@@ -159,10 +159,14 @@ impl Person {
     }
 
     /// The volume as a 3-D view `[k][j][i]`.
-    pub fn volume_view(&self) -> ndarray::ArrayView3<'_, f32> {
+    pub fn volume_view(&self) -> Result<ndarray::ArrayView3<'_, f32>> {
         let n = self.volume_grid.res();
-        ndarray::ArrayView3::from_shape((n, n, n), &self.volume)
-            .expect("the engine allocates res^3 values for every person's volume")
+        ndarray::ArrayView3::from_shape((n, n, n), &self.volume).map_err(|e| {
+            Error::InvalidGrid(format!(
+                "volume of {} values for {n}^3: {e}",
+                self.volume.len()
+            ))
+        })
     }
 }
 
@@ -250,7 +254,10 @@ impl Engine {
         let locator = Locator::new(rig, pvh.clone(), o.locate)?;
         let edge = o.locate.box_edge;
         let out_res = INPUT_RES * o.scale;
-        let placeholder = Grid::for_rig(rig, rig.look_at_point(), edge, INPUT_RES)?;
+        // Person slots are allocated here, once, so that a frame allocates nothing. A slot
+        // is only visible through `people()[..count]` after `run_person` has written its
+        // grid, pose and volume; until then it holds the rig's centre box and zeros.
+        let unused = Grid::for_rig(rig, rig.look_at_point(), edge, INPUT_RES)?;
         let people = (0..o.max_people)
             .map(|_| {
                 Ok(Person {
@@ -259,8 +266,8 @@ impl Engine {
                     joints: [[0.0; 3]; NUM_JOINTS],
                     joints_raw: [[0.0; 3]; NUM_JOINTS],
                     joints_smoothed: None,
-                    grid: placeholder,
-                    volume_grid: placeholder.with_res(out_res)?,
+                    grid: unused,
+                    volume_grid: unused.with_res(out_res)?,
                     volume: vec![0.0; out_res.pow(3)],
                 })
             })
