@@ -202,10 +202,11 @@ impl Network for TractNetwork {
 
     fn run(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) -> Result<()> {
         check_buffers(&self.info, input, outputs)?;
-        let origin = self.info.origin().to_owned();
-        catch_unwind(AssertUnwindSafe(|| self.run_inner(input, outputs))).unwrap_or_else(|p| {
+        // The origin is only needed on the (rare) panic path: no copy per run.
+        let r = catch_unwind(AssertUnwindSafe(|| self.run_inner(input, outputs)));
+        r.unwrap_or_else(|p| {
             Err(backend_error(
-                &origin,
+                self.info.origin(),
                 format!(
                     "tract panicked while running the model: {}",
                     panic_message(&*p)
