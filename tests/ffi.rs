@@ -131,7 +131,7 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
     for lib in ["libpvhpose.so", "libpvhpose.a"] {
         assert!(
             libs.join(lib).exists(),
-            "{} missing: build the workspace first (cargo test builds it)",
+            "{} missing: run `cargo build --workspace` before the tests (the README's test command does)",
             libs.join(lib).display()
         );
     }
