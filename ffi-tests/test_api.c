@@ -198,6 +198,30 @@ int main(int argc, char **argv) {
                   "a good frame after the bad ones");
     CHECK(people == 1, "%zu people after bad frames", people);
 
+    /* The volume as a mesh file: a binary PLY with vertices and faces. */
+    {
+        char mesh[4096], line[256];
+        long vertices = 0, faces = 0;
+        FILE *mf;
+        snprintf(mesh, sizeof mesh, "%s/person0.ply", argv[1]);
+        expect_status(pvh_engine_write_mesh(engine, 0, 0.5f, mesh), PVH_STATUS_OK, "write mesh");
+        mf = fopen(mesh, "rb");
+        CHECK(mf != NULL, "no mesh file %s", mesh);
+        while (mf && fgets(line, sizeof line, mf) && strcmp(line, "end_header\n") != 0) {
+            sscanf(line, "element vertex %ld", &vertices);
+            sscanf(line, "element face %ld", &faces);
+        }
+        if (mf) fclose(mf);
+        CHECK(vertices > 1000 && faces > 2000, "mesh of %ld vertices, %ld faces", vertices, faces);
+        printf("C: mesh %s: %ld vertices, %ld faces\n", mesh, vertices, faces);
+        expect_status(pvh_engine_write_mesh(engine, 1, 0.5f, mesh), PVH_STATUS_OUT_OF_RANGE, "mesh of person 1");
+        expect_status(pvh_engine_write_mesh(engine, 0, 1.5f, mesh), PVH_STATUS_INVALID_ARGUMENT, "iso 1.5");
+        expect_status(pvh_engine_write_mesh(engine, 0, 0.5f, NULL), PVH_STATUS_NULL_ARGUMENT, "NULL mesh path");
+        expect_status(pvh_engine_write_mesh(NULL, 0, 0.5f, mesh), PVH_STATUS_NULL_ARGUMENT, "mesh of NULL");
+        expect_status(pvh_engine_write_mesh(engine, 0, 0.5f, "/nonexistent-dir/x.ply"), PVH_STATUS_IO,
+                      "mesh into a missing folder");
+    }
+
     /* Options and models that do not fit. */
     {
         pvh_engine *bad = NULL;

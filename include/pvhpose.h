@@ -405,6 +405,15 @@ pvh_status pvh_engine_person(const struct pvh_engine *engine,
                              size_t index,
                              struct pvh_person *person);
 
+// Write the volume of person `index` of the last frame as a mesh file: marching cubes at
+// occupancy `iso` (0.5 is the usual level; strictly between 0 and 1), a closed surface in
+// world metres with outward normals, binary little-endian PLY, to `path` (UTF-8; the file
+// is replaced). Nothing is written on failure.
+pvh_status pvh_engine_write_mesh(const struct pvh_engine *engine,
+                                 size_t index,
+                                 float iso,
+                                 const char *path);
+
 // End every track of `engine` (after a cut): the next frame starts new tracks.
 pvh_status pvh_engine_reset(struct pvh_engine *engine);
 

@@ -165,6 +165,8 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
         assert!(out.contains("C++: all checks passed"), "{out}");
     }
 
+    example_builds_with_pkg_config(&dir);
+
     let valgrind = Command::new("valgrind").arg("--version").output().is_ok();
     if !valgrind {
         assert!(
@@ -195,4 +197,69 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
     );
     println!("valgrind: clean");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// examples/c builds with the two lines its comment gives (pkg-config and the
+/// `pvhpose.pc` that the build writes beside the libraries), runs, and writes its mesh.
+fn example_builds_with_pkg_config(dir: &Path) {
+    let pc = lib_dir().join("pvhpose.pc");
+    assert!(
+        pc.exists(),
+        "{} missing: sdk/build.rs writes it",
+        pc.display()
+    );
+    let flags = Command::new("pkg-config")
+        .args(["--cflags", "--libs", "pvhpose"])
+        .env("PKG_CONFIG_PATH", lib_dir())
+        .output();
+    let flags = match flags {
+        Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout).into_owned(),
+        Ok(o) => panic!("pkg-config pvhpose: {}", String::from_utf8_lossy(&o.stderr)),
+        Err(e) => {
+            println!("pkg-config not installed ({e}): example build skipped");
+            return;
+        }
+    };
+    let exe = dir.join("pvhpose_example");
+    let o = Command::new("cc")
+        .args([
+            "-std=c11",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-O2",
+        ])
+        .arg(root().join("examples/c/pvhpose_example.c"))
+        .args(flags.split_whitespace())
+        .arg("-lm")
+        .arg("-o")
+        .arg(&exe)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "example: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let _ = std::fs::remove_file(dir.join("person0.ply"));
+    // Its arguments: RIG_FILE MATTE_DIR FRAMES.
+    let o = Command::new(&exe)
+        .arg(dir.join("rig.json"))
+        .arg(dir)
+        .arg("3")
+        .env("LD_LIBRARY_PATH", lib_dir())
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "example failed: {text}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(text.matches(" person ").count() >= 3, "{text}");
+    assert!(text.contains("pelvis ("), "{text}");
+    let ply = std::fs::read(dir.join("person0.ply")).unwrap();
+    assert!(ply.starts_with(b"ply\nformat binary_little_endian 1.0\n"));
+    println!("example: {text}");
 }

@@ -1,9 +1,13 @@
 /* pvhpose from C: load a calibration, create an engine with the bundled models, feed
  * frames of mattes, print the joints. Copy this file to start your integration.
  *
- * Build (from the repository root, after `cargo build --release -p pvhpose`):
- *   cc -std=c11 -O2 examples/c/pvhpose_example.c -Iinclude -Ltarget/release -lpvhpose -lm -o pvhpose_example
+ * Build (from the repository root; the build writes target/release/pvhpose.pc):
+ *   cargo build --release -p pvhpose
+ *   cc -std=c11 -O2 examples/c/pvhpose_example.c $(PKG_CONFIG_PATH=target/release pkg-config --cflags --libs pvhpose) -lm -o pvhpose_example
+ * (or by hand: -Iinclude -Ltarget/release -lpvhpose -lm), then run it:
  *   LD_LIBRARY_PATH=target/release ./pvhpose_example RIG_FILE MATTE_DIR FRAMES
+ * It prints a few joints per person and frame and writes the last frame's volume as
+ * MATTE_DIR/person0.ply (a mesh any 3-D viewer opens).
  * where MATTE_DIR holds frameF_camK.u8: raw 8-bit foreground mattes, one byte per pixel,
  * each camera's full width x height, cameras in the order of the calibration file
  * (`cargo test -p pvhpose-tests --test ffi` writes such a folder for a rendered clip).
@@ -90,8 +94,15 @@ int main(int argc, char **argv) {
             printf("\n");
         }
     }
+    /* 5. The last frame's first person as a mesh: marching cubes at occupancy 0.5, PLY. */
+    if (people > 0) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/person0.ply", argv[2]);
+        check(pvh_engine_write_mesh(engine, 0, 0.5f, path), "mesh");
+        printf("wrote %s\n", path);
+    }
 
-    /* 5. Free everything (free(NULL)-style: freeing NULL is allowed). */
+    /* 6. Free everything (free(NULL)-style: freeing NULL is allowed). */
     for (k = 0; k < cams; k++) free(buffers[k]);
     free(buffers);
     free(mattes);

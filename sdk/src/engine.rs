@@ -158,6 +158,17 @@ impl Person {
         &self.volume
     }
 
+    /// The volume as a closed triangle mesh in world metres: marching cubes at occupancy
+    /// `iso` (0.5 separates inside from outside for the network's sigmoid output).
+    pub fn mesh(&self, iso: f32) -> Result<crate::mesh::Mesh> {
+        crate::mesh::marching_cubes(
+            &self.volume,
+            self.volume_grid.res(),
+            &self.volume_grid.index_to_world_matrix(),
+            iso,
+        )
+    }
+
     /// The volume as a 3-D view `[k][j][i]`.
     pub fn volume_view(&self) -> Result<ndarray::ArrayView3<'_, f32>> {
         let n = self.volume_grid.res();
@@ -191,6 +202,7 @@ pub struct Engine {
     people: Vec<Person>,
     count: usize,
     tracker: Tracker,
+    clock: StageClock,
     subtractor: BackgroundSubtractor,
     bg_mattes: Vec<Vec<f32>>,
 }
@@ -296,6 +308,7 @@ impl Engine {
             people,
             count: 0,
             tracker: Tracker::new(o.max_people, o.track_radius),
+            clock: StageClock::new(),
             subtractor: BackgroundSubtractor::new(o.background.clone())?,
             bg_mattes,
             opts: options,
@@ -322,6 +335,11 @@ impl Engine {
         &self.people[..self.count]
     }
 
+    /// Where the time of the last successful [`Engine::process`] went (see [`Timings`]).
+    pub fn timings(&self) -> Timings {
+        self.clock.last
+    }
+
     /// End every track (e.g. after a cut in the video): the next frame starts afresh.
     pub fn reset(&mut self) {
         self.tracker.clear();
@@ -335,8 +353,10 @@ impl Engine {
     /// box centre outside the capture volume) is an error; the engine's tracks are then
     /// left as they were and the next frame may proceed.
     pub fn process(&mut self, frame: &Frame<'_>) -> Result<&[Person]> {
+        self.clock.begin();
         self.count = 0;
         self.pvh.check_mattes(frame.mattes)?;
+        self.clock.lap(Stage::Pvh);
         self.centers.clear();
         match frame.subjects {
             Some(list) => {
@@ -374,6 +394,7 @@ impl Engine {
                 );
             }
         }
+        self.clock.lap(Stage::Locate);
         for p in 0..self.centers.len() {
             self.run_person(p, frame.mattes)?;
         }
@@ -388,6 +409,7 @@ impl Engine {
         for p in 0..n {
             self.smooth(p)?;
         }
+        self.clock.finish(Stage::Lstm);
         self.count = n;
         Ok(&self.people[..n])
     }
@@ -451,6 +473,7 @@ impl Engine {
         let grid = Grid::for_rig(&self.rig, self.centers[p], self.edge, INPUT_RES)?;
         let (pvh, input) = (&self.pvh, &mut self.input);
         self.pool.install(|| pvh.build_into(&grid, mattes, input))?;
+        self.clock.lap(Stage::Pvh);
         let person = &mut self.people[p];
         self.net.run(
             &self.input,
@@ -466,6 +489,7 @@ impl Engine {
         person.joints_smoothed = None;
         person.grid = grid;
         person.volume_grid = grid.with_res(INPUT_RES * self.opts.scale)?;
+        self.clock.lap(Stage::Network);
         Ok(())
     }
 
@@ -504,6 +528,82 @@ impl Engine {
         person.joints_smoothed = Some(smoothed);
         person.joints = smoothed;
         Ok(())
+    }
+}
+
+/// Seconds per stage of the last successful [`Engine::process`] call, from
+/// [`Engine::timings`]: wall-clock time ([`std::time::Instant`], no allocation), summed
+/// over the frame's people. The stages add up to `total` but for a few microseconds of
+/// bookkeeping. [`Engine::process_images`] adds background subtraction before `process`;
+/// that time is in none of these.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Timings {
+    /// Checking the mattes, then sampling them into each person's 32^3 PVH.
+    pub pvh: f64,
+    /// Finding the people (the coarse search over the capture volume), or checking the
+    /// caller's box centres.
+    pub locate: f64,
+    /// The autoencoder, with copying its outputs and placing the pose in the world.
+    pub network: f64,
+    /// Tracking and the LSTM, with its frame changes (0 but for tracking with smoothing off).
+    pub lstm: f64,
+    /// The whole call.
+    pub total: f64,
+}
+
+/// The stages of [`Timings`] a lap is charged to.
+#[derive(Clone, Copy)]
+enum Stage {
+    Pvh,
+    Locate,
+    Network,
+    Lstm,
+}
+
+/// Accumulates one frame's [`Timings`]; `last` is published only when a frame succeeds.
+struct StageClock {
+    start: std::time::Instant,
+    mark: std::time::Instant,
+    current: Timings,
+    last: Timings,
+}
+
+impl StageClock {
+    fn new() -> StageClock {
+        let now = std::time::Instant::now();
+        StageClock {
+            start: now,
+            mark: now,
+            current: Timings::default(),
+            last: Timings::default(),
+        }
+    }
+
+    fn begin(&mut self) {
+        self.start = std::time::Instant::now();
+        self.mark = self.start;
+        self.current = Timings::default();
+    }
+
+    /// Charges the time since the previous lap (or `begin`) to `stage`.
+    fn lap(&mut self, stage: Stage) {
+        let now = std::time::Instant::now();
+        let dt = now.duration_since(self.mark).as_secs_f64();
+        self.mark = now;
+        let t = &mut self.current;
+        *match stage {
+            Stage::Pvh => &mut t.pvh,
+            Stage::Locate => &mut t.locate,
+            Stage::Network => &mut t.network,
+            Stage::Lstm => &mut t.lstm,
+        } += dt;
+    }
+
+    /// The last lap, then the frame's total; publishes the frame's timings.
+    fn finish(&mut self, stage: Stage) {
+        self.lap(stage);
+        self.current.total = self.mark.duration_since(self.start).as_secs_f64();
+        self.last = self.current;
     }
 }
 

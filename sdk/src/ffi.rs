@@ -856,6 +856,36 @@ pub unsafe extern "C" fn pvh_engine_person(
     })
 }
 
+/// Write the volume of person `index` of the last frame as a mesh file: marching cubes at
+/// occupancy `iso` (0.5 is the usual level; strictly between 0 and 1), a closed surface in
+/// world metres with outward normals, binary little-endian PLY, to `path` (UTF-8; the file
+/// is replaced). Nothing is written on failure.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_write_mesh(
+    engine: *const pvh_engine,
+    index: usize,
+    iso: f32,
+    path: *const c_char,
+) -> pvh_status {
+    guard(|| {
+        let e = unsafe { engine.as_ref() }.ok_or_else(|| null("engine"))?;
+        let path = unsafe { str_arg(path, "path") }?;
+        let people = e.engine.people();
+        let p = people.get(index).ok_or_else(|| {
+            Fail(
+                pvh_status::PVH_STATUS_OUT_OF_RANGE,
+                format!(
+                    "person {index}; the last frame has {} (expected an index below that)",
+                    people.len()
+                ),
+            )
+        })?;
+        let mesh = p.mesh(iso)?;
+        mesh.save_ply(std::path::Path::new(path))?;
+        Ok(())
+    })
+}
+
 /// End every track of `engine` (after a cut): the next frame starts new tracks.
 #[no_mangle]
 pub unsafe extern "C" fn pvh_engine_reset(engine: *mut pvh_engine) -> pvh_status {
