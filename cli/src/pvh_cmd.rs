@@ -166,7 +166,7 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Owned>)> {
 }
 
 /// The camera for an image of `w x h`: itself, or resized if the image is a scaled copy.
-fn fit_camera(cam: &Camera, w: u32, h: u32, path: &Path) -> CliResult<Camera> {
+pub fn fit_camera(cam: &Camera, w: u32, h: u32, path: &Path) -> CliResult<Camera> {
     if (w, h) == (cam.width(), cam.height()) {
         return Ok(cam.clone());
     }

@@ -258,3 +258,82 @@ pub fn column(images: &[RgbImage]) -> RgbImage {
     }
     out
 }
+
+/// Draw a skeleton (joints projected to pixels, NaN where not visible) with its bones:
+/// left limbs red, right limbs blue, the spine green; `brightness` in (0, 1] dims it
+/// (e.g. for the truth under an estimate).
+pub fn skeleton(img: &mut RgbImage, px: &[[f32; 2]], brightness: f32) {
+    for &(p, c) in pvhpose::skeleton::BONES.iter() {
+        let (Some(&a), Some(&b)) = (px.get(p), px.get(c)) else {
+            continue;
+        };
+        let name = pvhpose::skeleton::JOINTS[c];
+        let colour: [f32; 3] = if name.starts_with("l_") {
+            [255.0, 80.0, 60.0]
+        } else if name.starts_with("r_") {
+            [60.0, 140.0, 255.0]
+        } else {
+            [60.0, 220.0, 90.0]
+        };
+        let colour = colour.map(|v| (v * brightness.clamp(0.0, 1.0)) as u8);
+        // Three pixels wide, so it survives down-scaling of HD frames.
+        for d in [-1.0f32, 0.0, 1.0] {
+            line(img, [a[0] + d, a[1]], [b[0] + d, b[1]], colour);
+            line(img, [a[0], a[1] + d], [b[0], b[1] + d], colour);
+        }
+    }
+}
+
+/// A square crop of `img` around the projected joints (with a margin), scaled to
+/// `size` pixels: people are small in a full frame.
+pub fn crop_around(img: &RgbImage, px: &[[f32; 2]], size: u32) -> RgbImage {
+    let pts: Vec<&[f32; 2]> = px
+        .iter()
+        .filter(|p| p[0].is_finite() && p[1].is_finite())
+        .collect();
+    let (w, h) = (img.width() as f32, img.height() as f32);
+    let (mut x0, mut y0, mut x1, mut y1) = (w, h, 0.0f32, 0.0f32);
+    for p in &pts {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
+    }
+    if pts.is_empty() || x1 <= x0 {
+        return image::imageops::resize(img, size, size, image::imageops::FilterType::Triangle);
+    }
+    let side = ((x1 - x0).max(y1 - y0) * 1.3 + 8.0).min(w.min(h));
+    let cx = ((x0 + x1) / 2.0 - side / 2.0).clamp(0.0, w - side);
+    let cy = ((y0 + y1) / 2.0 - side / 2.0).clamp(0.0, h - side);
+    let sub =
+        image::imageops::crop_imm(img, cx as u32, cy as u32, side as u32, side as u32).to_image();
+    image::imageops::resize(&sub, size, size, image::imageops::FilterType::Triangle)
+}
+
+/// Zoom a rendering onto what differs from its corner colour (the background), keeping
+/// it square and `size` pixels a side: a body fills only the middle of its 2.2 m box.
+pub fn zoom_to_content(img: &RgbImage, size: u32) -> RgbImage {
+    let bg = *img.get_pixel(0, 0);
+    let (mut x0, mut y0, mut x1, mut y1) = (img.width(), img.height(), 0u32, 0u32);
+    for (x, y, p) in img.enumerate_pixels() {
+        if *p != bg {
+            x0 = x0.min(x);
+            y0 = y0.min(y);
+            x1 = x1.max(x);
+            y1 = y1.max(y);
+        }
+    }
+    if x1 <= x0 || y1 <= y0 {
+        return image::imageops::resize(img, size, size, image::imageops::FilterType::Triangle);
+    }
+    let side = ((x1 - x0).max(y1 - y0) as f32 * 1.15) as u32 + 4;
+    let side = side.min(img.width()).min(img.height());
+    let cx = ((x0 + x1) / 2)
+        .saturating_sub(side / 2)
+        .min(img.width() - side);
+    let cy = ((y0 + y1) / 2)
+        .saturating_sub(side / 2)
+        .min(img.height() - side);
+    let sub = image::imageops::crop_imm(img, cx, cy, side, side).to_image();
+    image::imageops::resize(&sub, size, size, image::imageops::FilterType::Triangle)
+}

@@ -7,7 +7,6 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::Point3;
 use ndarray::ArrayView3;
-use pvhpose::skeleton::BONES;
 use pvhpose_synth::dataset::{self, DatasetOptions};
 use pvhpose_synth::faults::FaultProfile;
 use pvhpose_synth::library::Split;
@@ -139,32 +138,6 @@ fn make(a: &SynthArgs, config: SampleConfig) -> CliResult {
     Ok(())
 }
 
-/// A square crop of `img` around the projected joints (with a margin), scaled to
-/// `size` pixels: people are small in a full frame.
-fn crop_around(img: &image::RgbImage, px: &[[f32; 2]], size: u32) -> image::RgbImage {
-    let pts: Vec<&[f32; 2]> = px
-        .iter()
-        .filter(|p| p[0].is_finite() && p[1].is_finite())
-        .collect();
-    let (w, h) = (img.width() as f32, img.height() as f32);
-    let (mut x0, mut y0, mut x1, mut y1) = (w, h, 0.0f32, 0.0f32);
-    for p in &pts {
-        x0 = x0.min(p[0]);
-        y0 = y0.min(p[1]);
-        x1 = x1.max(p[0]);
-        y1 = y1.max(p[1]);
-    }
-    if pts.is_empty() || x1 <= x0 {
-        return image::imageops::resize(img, size, size, image::imageops::FilterType::Triangle);
-    }
-    let side = ((x1 - x0).max(y1 - y0) * 1.3 + 8.0).min(w.min(h));
-    let cx = ((x0 + x1) / 2.0 - side / 2.0).clamp(0.0, w - side);
-    let cy = ((y0 + y1) / 2.0 - side / 2.0).clamp(0.0, h - side);
-    let sub =
-        image::imageops::crop_imm(img, cx as u32, cy as u32, side as u32, side as u32).to_image();
-    image::imageops::resize(&sub, size, size, image::imageops::FilterType::Triangle)
-}
-
 /// A row per sample: every camera's matte with the skeleton drawn on it, then the input
 /// PVH and the truth volume rendered from the same viewpoint.
 fn preview(a: &SynthArgs, config: SampleConfig) -> CliResult {
@@ -187,17 +160,8 @@ fn preview(a: &SynthArgs, config: SampleConfig) -> CliResult {
                         .unwrap_or([f32::NAN; 2])
                 })
                 .collect();
-            for (p, c) in BONES {
-                let colour = if pvhpose::skeleton::JOINTS[c].starts_with("l_") {
-                    [255, 80, 60]
-                } else if pvhpose::skeleton::JOINTS[c].starts_with("r_") {
-                    [60, 140, 255]
-                } else {
-                    [60, 220, 90]
-                };
-                render::line(&mut img, px[p], px[c], colour);
-            }
-            tiles.push(crop_around(&img, &px, 200));
+            render::skeleton(&mut img, &px, 1.0);
+            tiles.push(render::crop_around(&img, &px, 200));
         }
         let n = gen.config().input_res;
         if let Ok(v) = ArrayView3::from_shape((n, n, n), &s.input[..]) {
