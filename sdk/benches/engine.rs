@@ -1,0 +1,143 @@
+//! The engine end to end: 8 HD cameras (`ring8`, 1920x1080), one person, the subject search,
+//! PVH, autoencoder and LSTM, per scale (x1, x2, x4), on tract with 1 and 2 threads and, with
+//! the Cargo feature `ort` and onnxruntime found (`ORT_DYLIB_PATH`), on onnxruntime.
+//!
+//! The mattes are a held-out clip (test-unseen: an actor and body shape no model saw)
+//! rendered by the data engine at the rig's full resolution (`matte_scale` 1.0, not the
+//! training data's 0.25) with its realistic faults, 8 consecutive frames at 30 fps, played
+//! in a loop, quantised to u8 (what a camera pipeline hands over; 16.6 MB a frame).
+//!
+//! ```text
+//! ORT_DYLIB_PATH=/path/to/libonnxruntime.so.1.31.1 cargo bench -p pvhpose --features ort --bench engine
+//! ```
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use pvhpose::backend::{BackendKind, BackendOptions};
+use pvhpose::engine::{Engine, EngineOptions, Frame};
+use pvhpose::{MatteView, Rig};
+use pvhpose_synth::dataset;
+use pvhpose_synth::library::Split;
+use pvhpose_synth::rigs;
+use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
+
+const FRAMES: usize = 8;
+
+/// The rig at full resolution and `FRAMES` frames of u8 mattes, one per camera.
+fn clip() -> (Rig, Vec<Vec<Vec<u8>>>) {
+    let rig = match rigs::preset("ring8") {
+        Ok(r) => r,
+        Err(e) => panic!("ring8: {e}"),
+    };
+    let mocap = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/mocap");
+    let clips = match dataset::load_clips(&mocap, Split::TestUnseen) {
+        Ok(c) => c,
+        Err(e) => panic!("motion capture in {}: {e}", mocap.display()),
+    };
+    let cfg = SampleConfig {
+        matte_scale: 1.0,
+        truth_res: vec![32],
+        sequence: Some(SequenceConfig {
+            len: FRAMES,
+            fps: 30.0,
+        }),
+        ..Default::default()
+    };
+    let gen = match Generator::new(&rig, clips, Split::TestUnseen, 11, cfg) {
+        Ok(g) => g,
+        Err(e) => panic!("generator: {e}"),
+    };
+    let mut scratch = gen.scratch();
+    let frames = (0..FRAMES as u64)
+        .map(|i| match gen.make(i, &mut scratch, true) {
+            Ok(s) => s
+                .mattes
+                .unwrap_or_default()
+                .iter()
+                .map(|m| {
+                    m.iter()
+                        .map(|&v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
+                        .collect()
+                })
+                .collect(),
+            Err(e) => panic!("rendering frame {i}: {e}"),
+        })
+        .collect();
+    (gen.rig().clone(), frames)
+}
+
+fn backends() -> Vec<BackendKind> {
+    if !cfg!(feature = "ort") {
+        eprintln!("engine bench: skipping onnxruntime (built without the `ort` feature)");
+        return vec![BackendKind::Tract];
+    }
+    match std::env::var_os("ORT_DYLIB_PATH") {
+        Some(p) if std::path::Path::new(&p).is_file() => vec![BackendKind::Tract, BackendKind::Ort],
+        _ => {
+            eprintln!("engine bench: skipping onnxruntime (ORT_DYLIB_PATH names no file)");
+            vec![BackendKind::Tract]
+        }
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let (rig, frames) = clip();
+    let views: Vec<Vec<MatteView<'_>>> = frames
+        .iter()
+        .map(|f| {
+            f.iter()
+                .zip(rig.cameras())
+                .map(|(m, cam)| {
+                    match MatteView::u8(m, cam.width(), cam.height(), cam.width() as usize) {
+                        Ok(v) => v,
+                        Err(e) => panic!("matte view: {e}"),
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let kinds = backends();
+    for scale in [1usize, 2, 4] {
+        let mut group = c.benchmark_group(format!("engine_x{scale}_8xHD"));
+        group
+            .sample_size(10)
+            .warm_up_time(Duration::from_secs(1))
+            .measurement_time(Duration::from_secs(4))
+            .throughput(Throughput::Elements(1));
+        for &kind in &kinds {
+            for threads in [1, 2] {
+                let opts = EngineOptions {
+                    scale,
+                    threads,
+                    backend: BackendOptions {
+                        kind,
+                        threads,
+                        ort_library: None,
+                    },
+                    ..Default::default()
+                };
+                let mut engine = match Engine::new(&rig, opts) {
+                    Ok(e) => e,
+                    Err(e) => panic!("engine x{scale} {kind} {threads}t: {e}"),
+                };
+                let mut i = 0;
+                group.bench_function(format!("{kind}_{threads}t"), |b| {
+                    b.iter(|| {
+                        let frame = Frame::new(&views[i % FRAMES]);
+                        i += 1;
+                        match engine.process(&frame) {
+                            Ok(people) => people.len(),
+                            Err(e) => panic!("frame {i}: {e}"),
+                        }
+                    })
+                });
+            }
+        }
+        group.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
