@@ -52,5 +52,10 @@ pub use model::{ModelInfo, ModelKind};
 pub use pvh::{Combine, PvhBuilder, PvhOptions};
 pub use rig::{Aabb, Axis, Rig, UpAxis};
 
+/// The README's Rust example is compiled as a doctest, so it cannot drift from the API.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+struct ReadmeDoctests;
+
 /// The crate version, `major.minor.patch`.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
