@@ -243,3 +243,95 @@ fn options_that_do_not_fit_are_refused() {
     let e = Engine::new(&rig, opts).err().unwrap();
     assert!(e.to_string().contains("2.2"), "{e}");
 }
+
+/// Two people in the scene: two held-out sequences placed apart, their mattes joined
+/// (a segmentation's foreground is the union of both silhouettes). Each must be found,
+/// tracked under its own stable id, and posed within the bound.
+#[test]
+fn two_people_each_found_tracked_and_posed() {
+    const LEN: usize = 6;
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        sequence: Some(SequenceConfig {
+            len: LEN,
+            fps: 30.0,
+        }),
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 12, cfg).unwrap();
+    // The first pair of sequences whose people stand at least 1.4 m apart.
+    let starts: Vec<Sample> = (0..12u64)
+        .map(|s| {
+            dataset::make_range(&gen, s * LEN as u64..s * LEN as u64 + 1, false)
+                .unwrap()
+                .remove(0)
+        })
+        .collect();
+    let dist = |a: &Sample, b: &Sample| {
+        ((a.center[0] - b.center[0]).powi(2) + (a.center[1] - b.center[1]).powi(2)).sqrt()
+    };
+    let (a, b) = (0..12)
+        .flat_map(|i| (i + 1..12).map(move |j| (i, j)))
+        .find(|&(i, j)| dist(&starts[i], &starts[j]) > 1.4)
+        .expect("two sequences 1.4 m apart among the first 12");
+    let run = |s: usize| {
+        dataset::make_range(&gen, (s * LEN) as u64..((s + 1) * LEN) as u64, true).unwrap()
+    };
+    let (sa, sb) = (run(a), run(b));
+    let mut engine = Engine::new(gen.rig(), EngineOptions::default()).unwrap();
+    let mut ids: Vec<[u64; 2]> = Vec::new();
+    let (mut err, mut extra) = ([0.0f64; 2], 0);
+    for (x, y) in sa.iter().zip(&sb) {
+        let joined: Vec<Vec<f32>> = x
+            .mattes
+            .as_ref()
+            .unwrap()
+            .iter()
+            .zip(y.mattes.as_ref().unwrap())
+            .map(|(m, n)| m.iter().zip(n).map(|(p, q)| p.max(*q)).collect())
+            .collect();
+        let v: Vec<MatteView<'_>> = gen
+            .rig()
+            .cameras()
+            .iter()
+            .zip(&joined)
+            .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize).unwrap())
+            .collect();
+        let people = engine.process(&Frame::new(&v)).unwrap();
+        assert!(
+            people.len() >= 2,
+            "{} people found, expected both",
+            people.len()
+        );
+        extra += people.len() - 2;
+        let mut frame_ids = [0u64; 2];
+        for (k, truth) in [x, y].into_iter().enumerate() {
+            let p = people
+                .iter()
+                .min_by(|p, q| {
+                    mpjpe_mm(&p.joints, &truth.joints_world)
+                        .total_cmp(&mpjpe_mm(&q.joints, &truth.joints_world))
+                })
+                .unwrap();
+            err[k] += mpjpe_mm(&p.joints, &truth.joints_world) / LEN as f64;
+            frame_ids[k] = p.track_id;
+        }
+        assert_ne!(frame_ids[0], frame_ids[1], "both people got the same track");
+        ids.push(frame_ids);
+    }
+    println!(
+        "two people {:.2} m apart: MPJPE {:.1} mm and {:.1} mm over {LEN} frames; {extra} extra blobs",
+        dist(&sa[0], &sb[0]),
+        err[0],
+        err[1]
+    );
+    assert!(
+        ids.iter().all(|i| *i == ids[0]),
+        "track ids changed: {ids:?}"
+    );
+    for e in err {
+        assert!(e < MPJPE_BOUND_MM, "MPJPE {e:.1} mm");
+    }
+}
