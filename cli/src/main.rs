@@ -6,7 +6,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod calib_cmd;
+mod eval_cmd;
 mod images;
+mod plot;
 mod pvh_cmd;
 mod render;
 mod synth_cmd;
@@ -33,6 +35,9 @@ enum Command {
     Pvh(pvh_cmd::PvhArgs),
     /// Make synthetic training and evaluation samples from real motion capture.
     Synth(synth_cmd::SynthArgs),
+    /// Score the SDK pipeline on a data-engine split: MPJPE (26 and H36M-17 joints, raw
+    /// and LSTM, per action), PA-MPJPE, PCK, volume MSE and IoU against tricubic.
+    Eval(eval_cmd::EvalArgs),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +46,7 @@ fn main() -> ExitCode {
         Command::Calib { command } => calib_cmd::run(command),
         Command::Pvh(args) => pvh_cmd::run(args),
         Command::Synth(args) => synth_cmd::run(args),
+        Command::Eval(args) => eval_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

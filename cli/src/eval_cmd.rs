@@ -1,0 +1,189 @@
+//! `pvhpose eval`: the SDK pipeline over data-engine splits, scored against the truth
+//! (the model card's figures). The work is [`pvhpose_cli::eval`]; this file parses,
+//! shows progress and writes `eval.json`, `eval.md` and `per-frame.png`.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use pvhpose_cli::eval::{self, Boxes, EvalConfig, SplitRun};
+use pvhpose_synth::library::Split;
+
+use crate::{plot, CliResult};
+
+#[derive(Args)]
+pub struct EvalArgs {
+    /// Splits, comma-separated: train, validation, test-seen, test-unseen.
+    #[arg(long, default_value = "test-unseen", value_delimiter = ',')]
+    split: Vec<Split>,
+    /// Rig preset: ring8, h36m4, arc6 or panoptic.
+    #[arg(long, default_value = "ring8")]
+    rig: String,
+    /// Up-scaling factors, comma-separated (1, 2, 4): one engine each on the same frames.
+    #[arg(long, default_value = "2", value_delimiter = ',')]
+    scale: Vec<usize>,
+    /// Boxes: `locate` (the engine finds the person: the real pipeline) or `truth` (the
+    /// data engine's box centres, as in the written split: agrees with evaluate.py);
+    /// comma-separated for both.
+    #[arg(long, default_value = "locate", value_delimiter = ',')]
+    boxes: Vec<Boxes>,
+    /// Frames per split.
+    #[arg(long, default_value_t = 2000)]
+    frames: usize,
+    /// Seed of the data engine (default: the model card's set of each split:
+    /// test-unseen 4, test-seen 3, validation 2, train 21).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Runs of this many consecutive frames, each a new track (default: 20 for the test
+    /// splits, as the model card's sets; 0 = independent frames, no LSTM).
+    #[arg(long)]
+    sequence: Option<usize>,
+    /// Frame rate of the runs.
+    #[arg(long, default_value_t = 30.0)]
+    fps: f64,
+    /// Motion-capture folder (the layout of shared/data/mocap; tests/data/mocap holds
+    /// only test-unseen and train clips).
+    #[arg(long, default_value = "../shared/data/mocap")]
+    mocap: PathBuf,
+    /// Folder of pvhpose-x{1,2,4}.onnx and pvhpose-lstm.onnx.
+    #[arg(long, default_value = "onnx")]
+    models: PathBuf,
+    /// Segmentation faults: none, realistic or harsh.
+    #[arg(long, default_value = "realistic")]
+    faults: String,
+    /// Fraction of the rig's resolution the mattes are rendered at (default: the
+    /// preset's, as `pvhpose synth`).
+    #[arg(long)]
+    matte_scale: Option<f64>,
+    /// Threads.
+    #[arg(long, default_value_t = 2)]
+    threads: usize,
+    /// Output folder (default out/eval/<split>-<rig>-x<scale>; lists joined by `+`).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+fn git_commit() -> Option<String> {
+    let o = std::process::Command::new("git")
+        .args(["rev-parse", "--short", "HEAD"])
+        .output()
+        .ok()?;
+    o.status
+        .success()
+        .then(|| String::from_utf8_lossy(&o.stdout).trim().to_string())
+}
+
+pub fn run(a: EvalArgs) -> CliResult {
+    let mut splits = a.split.clone();
+    splits.dedup();
+    let mut scales = a.scale.clone();
+    scales.dedup();
+    let mut boxes = a.boxes.clone();
+    boxes.dedup();
+    let cfg = EvalConfig {
+        mocap: a.mocap.clone(),
+        rig: a.rig.clone(),
+        splits: splits
+            .iter()
+            .map(|&s| {
+                let mut r = SplitRun::model_card(s);
+                if let Some(seed) = a.seed {
+                    r.seed = seed;
+                }
+                if let Some(q) = a.sequence {
+                    r.sequence = (q > 0).then_some(q);
+                }
+                r
+            })
+            .collect(),
+        frames: a.frames,
+        scales: scales.clone(),
+        boxes,
+        models: a.models.clone(),
+        faults: a.faults.clone(),
+        matte_scale: a.matte_scale,
+        fps: a.fps,
+        threads: a.threads,
+    };
+    let join = |v: Vec<String>| v.join("+");
+    let out = a.out.clone().unwrap_or_else(|| {
+        PathBuf::from("out/eval").join(format!(
+            "{}-{}-x{}",
+            join(splits.iter().map(|s| s.name().to_string()).collect()),
+            a.rig,
+            join(scales.iter().map(|s| s.to_string()).collect())
+        ))
+    });
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+
+    let total = (cfg.frames * cfg.splits.len()) as u64;
+    let bar = ProgressBar::new(total);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} frames {per_sec} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let report = eval::run(&cfg, &mut |done, _| bar.set_position(done as u64))?;
+    bar.finish_and_clear();
+
+    let mut json = serde_json::to_value(&report).map_err(|e| e.to_string())?;
+    if let Some(m) = json.as_object_mut() {
+        m.insert("git_commit".into(), git_commit().into());
+        m.insert(
+            "command".into(),
+            std::env::args().collect::<Vec<_>>().join(" ").into(),
+        );
+    }
+    let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())? + "\n";
+    let write = |name: &str, bytes: &[u8]| -> CliResult {
+        let p = out.join(name);
+        std::fs::write(&p, bytes).map_err(|e| format!("{}: {e}", p.display()).into())
+    };
+    write("eval.json", text.as_bytes())?;
+    let md = eval::markdown(&report);
+    write("eval.md", md.as_bytes())?;
+
+    let panels: Vec<plot::Panel> = report
+        .rows
+        .iter()
+        .map(|r| {
+            let mut lines = vec![("raw".to_string(), [70, 110, 220], r.per_frame_mm.clone())];
+            if let Some(l) = &r.per_frame_lstm_mm {
+                lines.push(("LSTM".to_string(), [230, 120, 30], l.clone()));
+            }
+            let seq = report
+                .splits
+                .iter()
+                .find(|s| s.split == r.data)
+                .and_then(|s| s.sequence);
+            plot::Panel {
+                title: format!(
+                    "x{} {} boxes {}: MPJPE {:.1} mm{}",
+                    r.scale,
+                    r.data,
+                    r.boxes.name(),
+                    r.mpjpe_mm,
+                    r.mpjpe_lstm_mm
+                        .map(|v| format!(", LSTM {v:.1} mm"))
+                        .unwrap_or_default()
+                ),
+                lines,
+                marks: seq
+                    .map(|l| (0..r.frames).step_by(l.max(1)).collect())
+                    .unwrap_or_default(),
+            }
+        })
+        .collect();
+    let png = out.join("per-frame.png");
+    plot::panels(&panels, "frame", "mm")
+        .save(&png)
+        .map_err(|e| format!("{}: {e}", png.display()))?;
+
+    println!("{md}");
+    println!(
+        "wrote {}, {} and {}",
+        out.join("eval.json").display(),
+        out.join("eval.md").display(),
+        png.display()
+    );
+    Ok(())
+}

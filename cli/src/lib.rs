@@ -1,0 +1,5 @@
+//! The library side of the `pvhpose` tool: what its commands compute, callable in-process
+//! (the integration tests run the evaluation through it).
+
+pub mod eval;
+pub mod metrics;
