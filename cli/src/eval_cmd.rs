@@ -27,11 +27,12 @@ pub struct EvalArgs {
     /// comma-separated for both.
     #[arg(long, default_value = "locate", value_delimiter = ',')]
     boxes: Vec<Boxes>,
-    /// Frames per split.
+    /// Frames per split (the model card's sets: 2000). A last, shorter sequence is
+    /// smoothed too; evaluate.py leaves it out of its LSTM numbers.
     #[arg(long, default_value_t = 2000)]
     frames: usize,
-    /// Seed of the data engine (default: the model card's set of each split:
-    /// test-unseen 4, test-seen 3, validation 2, train 21).
+    /// Seed of the data engine, for every split given (default: the model card's set of
+    /// each split: test-unseen 4, test-seen 3, validation 2, train 21).
     #[arg(long)]
     seed: Option<u64>,
     /// Runs of this many consecutive frames, each a new track (default: 20 for the test
