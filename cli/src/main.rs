@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod bench_cmd;
 mod calib_cmd;
 mod eval_cmd;
 mod images;
@@ -38,6 +39,9 @@ enum Command {
     /// Score the SDK pipeline on a data-engine split: MPJPE (26 and H36M-17 joints, raw
     /// and LSTM, per action), PA-MPJPE, PCK, volume MSE and IoU against tricubic.
     Eval(eval_cmd::EvalArgs),
+    /// Time the engine end to end on 8 HD cameras: fps and ms per stage for each scale,
+    /// backend and thread count, peak memory, multiply-adds per second.
+    Bench(bench_cmd::BenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -47,6 +51,7 @@ fn main() -> ExitCode {
         Command::Pvh(args) => pvh_cmd::run(args),
         Command::Synth(args) => synth_cmd::run(args),
         Command::Eval(args) => eval_cmd::run(args),
+        Command::Bench(args) => bench_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
