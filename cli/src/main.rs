@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod bench_cmd;
 mod calib_cmd;
+mod demo_cmd;
 mod eval_cmd;
 mod images;
 mod plot;
@@ -36,6 +37,9 @@ enum Command {
     Pvh(pvh_cmd::PvhArgs),
     /// Make synthetic training and evaluation samples from real motion capture.
     Synth(synth_cmd::SynthArgs),
+    /// The first run: film a bundled held-out clip, run the whole pipeline, write
+    /// pictures, a mesh and the skeletons; then the same on a real Panoptic frame.
+    Demo(demo_cmd::DemoArgs),
     /// Score the SDK pipeline on a data-engine split: MPJPE (26 and H36M-17 joints, raw
     /// and LSTM, per action), PA-MPJPE, PCK, volume MSE and IoU against tricubic.
     Eval(eval_cmd::EvalArgs),
@@ -50,6 +54,7 @@ fn main() -> ExitCode {
         Command::Calib { command } => calib_cmd::run(command),
         Command::Pvh(args) => pvh_cmd::run(args),
         Command::Synth(args) => synth_cmd::run(args),
+        Command::Demo(args) => demo_cmd::run(args),
         Command::Eval(args) => eval_cmd::run(args),
         Command::Bench(args) => bench_cmd::run(args),
     };
