@@ -33,7 +33,7 @@ pub fn marching_cubes(
     index_to_world: &Matrix4<f64>,
     iso: f32,
 ) -> Result<Mesh> {
-    if res < 2 || res > 1024 {
+    if !(2..=1024).contains(&res) {
         return Err(Error::InvalidArgument {
             name: "res",
             problem: format!("{res}; expected 2 to 1024 voxels a side"),
