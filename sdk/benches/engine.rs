@@ -7,6 +7,11 @@
 //! training data's 0.25) with its realistic faults, 8 consecutive frames at 30 fps, played
 //! in a loop, quantised to u8 (what a camera pipeline hands over; 16.6 MB a frame).
 //!
+//! The engine's first two stages are also timed alone on the same frames (`stages_ring8_8xHD`):
+//! the subject search with the engine's settings (robust, one view tolerated, 32^3
+//! refinement), without the refinement, and with the plain product; and the 32^3 PVH of the
+//! found box.
+//!
 //! ```text
 //! ORT_DYLIB_PATH=/path/to/libonnxruntime.so.1.31.1 cargo bench -p pvhpose --features ort --bench engine
 //! ```
@@ -17,7 +22,9 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use pvhpose::backend::{BackendKind, BackendOptions};
 use pvhpose::engine::{Engine, EngineOptions, Frame};
-use pvhpose::{MatteView, Rig};
+use pvhpose::locate::{LocateOptions, Locator};
+use pvhpose::pvh::{Combine, PvhBuilder, PvhOptions};
+use pvhpose::{Grid, MatteView, Rig};
 use pvhpose_synth::dataset;
 use pvhpose_synth::library::Split;
 use pvhpose_synth::rigs;
@@ -98,6 +105,7 @@ fn bench(c: &mut Criterion) {
                 .collect()
         })
         .collect();
+    stages(c, &rig, &views);
     let kinds = backends();
     for scale in [1usize, 2, 4] {
         let mut group = c.benchmark_group(format!("engine_x{scale}_8xHD"));
@@ -137,6 +145,95 @@ fn bench(c: &mut Criterion) {
         }
         group.finish();
     }
+}
+
+/// The subject search and the 32^3 PVH alone, with the engine's options and variations.
+fn stages(c: &mut Criterion, rig: &Rig, views: &[Vec<MatteView<'_>>]) {
+    let mut group = c.benchmark_group("stages_ring8_8xHD");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3));
+    let engine = EngineOptions::default();
+    for threads in [1, 2] {
+        let pool = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+            Ok(p) => p,
+            Err(e) => panic!("pool: {e}"),
+        };
+        let builder = |combine| {
+            let opts = PvhOptions {
+                combine,
+                min_views: 2,
+                threads,
+            };
+            match PvhBuilder::new(rig, opts) {
+                Ok(b) => b,
+                Err(e) => panic!("pvh builder: {e}"),
+            }
+        };
+        let variants = [
+            ("locate_robust1_refine32", engine.combine, engine.locate),
+            (
+                "locate_robust1_norefine",
+                engine.combine,
+                LocateOptions {
+                    refine_res: 0,
+                    ..engine.locate
+                },
+            ),
+            ("locate_product_refine32", Combine::Product, engine.locate),
+        ];
+        let mut found = Vec::with_capacity(8);
+        for (tag, combine, locate) in variants {
+            let mut loc = match Locator::new(rig, builder(combine), locate) {
+                Ok(l) => l,
+                Err(e) => panic!("locator: {e}"),
+            };
+            let mut i = 0;
+            group.bench_function(format!("{tag}_{threads}t"), |b| {
+                b.iter(|| {
+                    let v = &views[i % FRAMES];
+                    i += 1;
+                    match pool.install(|| loc.find(v, &mut found)) {
+                        Ok(n) => n,
+                        Err(e) => panic!("locate: {e}"),
+                    }
+                })
+            });
+        }
+        // The engine's PVH stage: the 32^3 robust hull of the found box.
+        let mut loc = match Locator::new(rig, builder(engine.combine), engine.locate) {
+            Ok(l) => l,
+            Err(e) => panic!("locator: {e}"),
+        };
+        let grids: Vec<Grid> = views
+            .iter()
+            .map(|v| {
+                let center = match loc.find(v, &mut found) {
+                    Ok(_) => found.first().map_or(rig.look_at_point(), |s| s.center),
+                    Err(e) => panic!("locate: {e}"),
+                };
+                match Grid::for_rig(rig, center, engine.locate.box_edge, 32) {
+                    Ok(g) => g,
+                    Err(e) => panic!("grid: {e}"),
+                }
+            })
+            .collect();
+        let pvh = builder(engine.combine);
+        let mut out = vec![0.0f32; 32 * 32 * 32];
+        let mut i = 0;
+        group.bench_function(format!("pvh_robust1_32^3_{threads}t"), |b| {
+            b.iter(|| {
+                let k = i % FRAMES;
+                i += 1;
+                match pool.install(|| pvh.build_into(&grids[k], &views[k], &mut out)) {
+                    Ok(()) => out[0],
+                    Err(e) => panic!("pvh: {e}"),
+                }
+            })
+        });
+    }
+    group.finish();
 }
 
 criterion_group!(benches, bench);
