@@ -123,17 +123,7 @@ pub fn run(a: DemoArgs) -> CliResult {
 }
 
 fn mpjpe_mm(a: &Pose, b: &Pose) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| {
-            (0..3)
-                .map(|i| (f64::from(p[i]) - f64::from(q[i])).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        })
-        .sum::<f64>()
-        / a.len() as f64
-        * 1000.0
+    pvhpose_cli::metrics::mpjpe(a, b) * 1000.0
 }
 
 fn project(cam: &Camera, pose: &Pose) -> Vec<[f32; 2]> {

@@ -226,6 +226,34 @@ pub(crate) fn check_buffers(info: &ModelInfo, input: &[f32], outputs: &[&mut [f3
     Ok(())
 }
 
+/// A backend's own run of its model: input in, outputs filled.
+pub(crate) type RunFn<T> = fn(&mut T, &[f32], &mut [&mut [f32]]) -> Result<()>;
+
+/// A backend's run: the buffers checked against the model, then `run` with any panic
+/// inside the runtime turned into [`Error::Backend`] (the model's origin is read only on
+/// that path, so nothing is copied per run).
+pub(crate) fn guarded_run<T>(
+    backend: &'static str,
+    net: &mut T,
+    info: fn(&T) -> &ModelInfo,
+    input: &[f32],
+    outputs: &mut [&mut [f32]],
+    run: RunFn<T>,
+) -> Result<()> {
+    check_buffers(info(net), input, outputs)?;
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(net, input, outputs)));
+    r.unwrap_or_else(|p| {
+        Err(Error::Backend {
+            backend,
+            origin: info(net).origin().to_owned(),
+            problem: format!(
+                "{backend} panicked while running the model: {}",
+                panic_message(&*p)
+            ),
+        })
+    })
+}
+
 /// A panic's message, for the errors that replace panics caught in a backend.
 pub(crate) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()

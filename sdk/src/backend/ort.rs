@@ -11,7 +11,7 @@ use ::ort::session::{IoBinding, Session};
 use ::ort::value::Tensor;
 use ::ort::LoadDynamicError;
 
-use super::{check_buffers, panic_message, BackendKind, Network};
+use super::{guarded_run, panic_message, BackendKind, Network};
 use crate::error::{Error, Result};
 use crate::model::ModelInfo;
 
@@ -304,17 +304,13 @@ impl Network for OrtNetwork {
     }
 
     fn run(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) -> Result<()> {
-        check_buffers(&self.info, input, outputs)?;
-        // The origin is only needed on the (rare) panic path: no copy per run.
-        let r = catch_unwind(AssertUnwindSafe(|| self.run_inner(input, outputs)));
-        r.unwrap_or_else(|p| {
-            Err(backend_error(
-                self.info.origin(),
-                format!(
-                    "ort panicked while running the model: {}",
-                    panic_message(&*p)
-                ),
-            ))
-        })
+        guarded_run(
+            "ort",
+            self,
+            |n| &n.info,
+            input,
+            outputs,
+            OrtNetwork::run_inner,
+        )
     }
 }

@@ -13,7 +13,7 @@ use tract_onnx::prelude::{
 use tract_onnx::tract_core::ops::gru_seq::GruSeq;
 use tract_onnx::tract_core::ops::scan::Scan;
 
-use super::{check_buffers, panic_message, BackendKind, Network};
+use super::{guarded_run, panic_message, BackendKind, Network};
 use crate::error::{Error, Result};
 use crate::model::ModelInfo;
 
@@ -201,18 +201,14 @@ impl Network for TractNetwork {
     }
 
     fn run(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) -> Result<()> {
-        check_buffers(&self.info, input, outputs)?;
-        // The origin is only needed on the (rare) panic path: no copy per run.
-        let r = catch_unwind(AssertUnwindSafe(|| self.run_inner(input, outputs)));
-        r.unwrap_or_else(|p| {
-            Err(backend_error(
-                self.info.origin(),
-                format!(
-                    "tract panicked while running the model: {}",
-                    panic_message(&*p)
-                ),
-            ))
-        })
+        guarded_run(
+            "tract",
+            self,
+            |n| &n.info,
+            input,
+            outputs,
+            TractNetwork::run_inner,
+        )
     }
 }
 
