@@ -1,4 +1,5 @@
-//! The shipped networks give PyTorch's outputs, through tract and through onnxruntime.
+//! The shipped networks give PyTorch's outputs, through tract, through pvhpose's native
+//! executor and through onnxruntime.
 //!
 //! Golden pairs live in `tests/data/models/golden-<model>/` (`x1`, `x2`, `x4`, `lstm`), written
 //! by `onnx/train/export.py` and `onnx/train/lstm.py` from PyTorch: `sampleK_input.npy`,
@@ -307,6 +308,74 @@ fn tract_two_threads_matches_one() {
     }
 }
 
+#[test]
+fn native_matches_pytorch_and_tract() {
+    for tag in golden_tags() {
+        let b = bundled_for(&tag).unwrap_or_else(|| panic!("no shipped model for golden-{tag}"));
+        let mut tract = load(b, BackendKind::Tract, 1);
+        let t = check_against_golden(tract.as_mut(), &tag);
+        for threads in [1, 2] {
+            let mut native = load(b, BackendKind::Native, threads);
+            assert_eq!(native.backend(), BackendKind::Native);
+            let n = check_against_golden(native.as_mut(), &tag);
+            for (k, (ns, ts)) in n.iter().zip(&t).enumerate() {
+                for (i, (x, y)) in ns.iter().zip(ts).enumerate() {
+                    let scale = if i == POSE_OUTPUT {
+                        native.info().pose_scale_m()
+                    } else {
+                        1.0
+                    };
+                    let d = max_abs_diff(x, y.iter().copied()) * scale;
+                    println!("golden-{tag}/sample{k} output {i}: native ({threads} threads) vs tract {d:.2e}");
+                    assert!(
+                        d <= 1e-4,
+                        "golden-{tag}/sample{k} output {i}: native ({threads} threads) and tract differ by {d:e}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn native_runs_are_independent() {
+    for b in bundled::ALL {
+        let mut net = load(b, BackendKind::Native, 2);
+        check_runs_are_independent(net.as_mut(), &tag_of(b));
+    }
+}
+
+#[test]
+fn native_refuses_an_op_it_does_not_run() {
+    // The x1 model with its Sigmoid turned into a Softmax (same length, so the protobuf
+    // stays valid): tract would run it; the native executor must refuse it by name.
+    let b = bundled::autoencoder(1).expect("x1 is shipped");
+    let mut bytes = b.bytes.to_vec();
+    let (from, to) = (b"Sigmoid", b"Softmax");
+    let mut n = 0;
+    let mut i = 0;
+    while let Some(at) = bytes[i..].windows(from.len()).position(|w| w == from) {
+        bytes[i + at..i + at + to.len()].copy_from_slice(to);
+        i += at + to.len();
+        n += 1;
+    }
+    assert!(n >= 1, "no Sigmoid in the x1 model");
+    let options = BackendOptions {
+        kind: BackendKind::Native,
+        ..BackendOptions::default()
+    };
+    let Err(e) = backend::load(bytes.as_slice(), &options) else {
+        panic!("native ran a Softmax");
+    };
+    let msg = e.to_string();
+    assert!(
+        msg.contains("native") && msg.contains("Softmax") && msg.contains("not supported"),
+        "{msg}"
+    );
+    let tract = BackendOptions::default();
+    backend::load(bytes.as_slice(), &tract).expect("tract runs the patched model");
+}
+
 /// Runs golden input A, then another B, then A again: the two A outputs must be bit-identical, so a
 /// run cannot depend on the one before (tract's recurrent ops carry their state between
 /// runs unless told not to; see `independent_runs` in sdk/src/backend/tract.rs).
@@ -455,6 +524,15 @@ fn allocations_per_run() {
         // Per-op outputs are fresh tensors in tract 0.23; the count is bounded by the graph,
         // so a jump means a per-run cost crept into pvhpose's side or tract's.
         assert!(n < 1000, "{}: {n} allocations per run", b.file);
+    }
+    // The native executor allocates nothing, on one thread or with its worker (whose
+    // allocations this per-thread counter would miss: tests/engine_alloc.rs counts all).
+    for threads in [1, 2] {
+        for b in bundled::ALL {
+            let mut net = load(b, BackendKind::Native, threads);
+            let n = allocations(net.as_mut());
+            assert_eq!(n, 0, "native {}: {n} allocations per run", b.file);
+        }
     }
     #[cfg(feature = "ort")]
     if ort_wanted() {

@@ -33,10 +33,12 @@ use std::path::{Path, PathBuf};
 use crate::error::{Error, Result};
 use crate::model::{self, ModelInfo};
 
+mod native;
 #[cfg(feature = "ort")]
 mod ort;
 mod tract;
 
+pub use self::native::NativeNetwork;
 #[cfg(feature = "ort")]
 pub use self::ort::OrtNetwork;
 pub use self::tract::TractNetwork;
@@ -71,6 +73,9 @@ pub enum BackendKind {
     Tract,
     /// onnxruntime, loaded at run time (needs the Cargo feature `ort`).
     Ort,
+    /// pvhpose's own executor ([`NativeNetwork`]): pure Rust, nothing allocated per run,
+    /// for the ops pvhpose's networks use (any other graph is refused at load).
+    Native,
 }
 
 impl BackendKind {
@@ -79,6 +84,7 @@ impl BackendKind {
         match self {
             BackendKind::Tract => "tract",
             BackendKind::Ort => "ort",
+            BackendKind::Native => "native",
         }
     }
 }
@@ -161,6 +167,7 @@ pub fn load<'a>(
     let (info, proto) = model::decode(bytes, &origin)?;
     match options.kind {
         BackendKind::Tract => Ok(Box::new(TractNetwork::new(info, proto, threads)?)),
+        BackendKind::Native => Ok(Box::new(NativeNetwork::new(info, proto, threads)?)),
         #[cfg(feature = "ort")]
         BackendKind::Ort => {
             drop(proto); // onnxruntime parses the bytes itself; free the copy of the weights
