@@ -88,10 +88,14 @@ enum pvh_backend
   : uint32_t
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
-  // tract, pure Rust (default).
+  // tract, pure Rust, any ONNX graph it supports.
   PVH_BACKEND_TRACT = 0,
   // onnxruntime, loaded at run time (library built with the `ort` feature).
   PVH_BACKEND_ORT = 1,
+  // pvhpose's own executor, pure Rust (the default in `pvh_engine_options_default`):
+  // the fastest on the shipped models and the only backend with no heap allocation per
+  // frame; it refuses a model with ops outside its set.
+  PVH_BACKEND_NATIVE = 2,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -276,7 +280,7 @@ typedef struct pvh_camera_params {
 typedef struct pvh_engine_options {
   // Up-scaling of the volume: 1, 2 (default) or 4.
   uint32_t scale;
-  // Network backend (default tract).
+  // Network backend (default native).
   pvh_backend backend;
   // Threads for the networks (0: one per core; default 2).
   uint32_t network_threads;
@@ -374,8 +378,8 @@ pvh_status pvh_rig_camera_size(const struct pvh_rig *rig,
 // Release a rig (NULL: nothing). Engines made from it keep their own copy.
 void pvh_rig_free(struct pvh_rig *rig);
 
-// Fill `*options` with the defaults: x2, tract, 2 + 2 threads, bundled models, smoothing
-// on, up to 4 people.
+// Fill `*options` with the defaults: x2, the native backend, 2 + 2 threads, bundled
+// models, smoothing on, up to 4 people.
 pvh_status pvh_engine_options_default(struct pvh_engine_options *options);
 
 // Create an engine for `rig` (copied) with `options` (NULL: the defaults). Loads and

@@ -41,11 +41,13 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// Known gap (issue 5 stays open): tract allocates its intermediate tensors on every run,
-/// about 450 allocations and 15 MB per x1 frame measured here, so this fails today. Run it
-/// with `cargo test -p pvhpose-tests --test engine_alloc -- --ignored --nocapture`.
+/// Steady frames counted per scale, after 3 of warm-up: the rayon pool that builds the
+/// PVH, for one, could allocate once every few dozen frames.
+const STEADY_FRAMES: usize = 130;
+
+/// The default engine (native backend, LSTM on, 2 threads), every thread of the process
+/// counted (the allocator is global): not one heap allocation per frame once warm.
 #[test]
-#[ignore = "tract allocates per run: ~450 allocations / 15 MB per frame (issue 5 open)"]
 fn a_steady_state_frame_allocates_nothing() {
     let rig = rigs::preset("ring8").unwrap();
     let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
@@ -67,7 +69,11 @@ fn a_steady_state_frame_allocates_nothing() {
                 .collect()
         })
         .collect();
-    for scale in [1, 2] {
+    // Forth and back over the clip (the motion reverses smoothly, so the track is kept):
+    // enough frames to catch an allocation made once every few dozen frames.
+    let n = frames.len();
+    let order: Vec<usize> = (1..n).chain((0..n - 1).rev()).collect();
+    for scale in [1, 2, 4] {
         let opts = EngineOptions {
             scale,
             ..Default::default()
@@ -80,16 +86,17 @@ fn a_steady_state_frame_allocates_nothing() {
         BYTES.store(0, Ordering::SeqCst);
         COUNTING.store(true, Ordering::SeqCst);
         let mut people = 0;
-        for v in &frames[3..] {
-            people += engine.process(&Frame::new(v)).map(|p| p.len()).unwrap_or(0);
+        let steady = STEADY_FRAMES;
+        for &i in order.iter().cycle().take(steady) {
+            people += engine
+                .process(&Frame::new(&frames[i]))
+                .map(|p| p.len())
+                .unwrap_or(0);
         }
         COUNTING.store(false, Ordering::SeqCst);
         let (n, bytes) = (ALLOCS.load(Ordering::SeqCst), BYTES.load(Ordering::SeqCst));
-        println!(
-            "x{scale}: {n} allocations, {bytes} bytes over {} frames",
-            frames.len() - 3
-        );
-        assert_eq!(people, frames.len() - 3);
+        println!("x{scale}: {n} allocations, {bytes} bytes over {steady} frames");
+        assert_eq!(people, steady);
         assert_eq!(
             n, 0,
             "x{scale}: {n} heap allocations ({bytes} bytes) in the steady state"

@@ -372,8 +372,13 @@ fn native_refuses_an_op_it_does_not_run() {
         msg.contains("native") && msg.contains("Softmax") && msg.contains("not supported"),
         "{msg}"
     );
-    let tract = BackendOptions::default();
-    backend::load(bytes.as_slice(), &tract).expect("tract runs the patched model");
+    let tract = BackendOptions {
+        kind: BackendKind::Tract,
+        ..BackendOptions::default()
+    };
+    if let Err(e) = backend::load(bytes.as_slice(), &tract) {
+        panic!("tract refused the patched model: {e}");
+    }
 }
 
 /// Runs golden input A, then another B, then A again: the two A outputs must be bit-identical, so a

@@ -36,8 +36,8 @@ pub struct BenchArgs {
     /// Untimed frames first, per configuration (the LSTM needs 5 for a full window).
     #[arg(long, default_value_t = 5)]
     warmup: usize,
-    /// Backends, comma-separated: tract, ort.
-    #[arg(long, value_delimiter = ',', default_value = "tract,ort")]
+    /// Backends, comma-separated: native, tract, ort.
+    #[arg(long, value_delimiter = ',', default_value = "native,tract,ort")]
     backends: Vec<Backend>,
     /// Thread counts, comma-separated (the engine's PVH pool and the network's alike).
     #[arg(long, value_delimiter = ',', default_value = "1,2")]
@@ -69,6 +69,7 @@ pub struct BenchArgs {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 enum Backend {
+    Native,
     Tract,
     Ort,
 }
@@ -76,6 +77,7 @@ enum Backend {
 impl Backend {
     fn kind(self) -> BackendKind {
         match self {
+            Backend::Native => BackendKind::Native,
             Backend::Tract => BackendKind::Tract,
             Backend::Ort => BackendKind::Ort,
         }
@@ -204,7 +206,7 @@ pub fn run(a: BenchArgs) -> CliResult {
         }
         if k == BackendKind::Ort {
             if let Err(why) = probe_ort(a.ort_library.as_deref()) {
-                println!("onnxruntime not available, running tract only: {why}");
+                println!("onnxruntime not available, running without it: {why}");
                 ort_note = Some(why);
                 continue;
             }
@@ -549,11 +551,11 @@ fn markdown(r: &Report, a: &BenchArgs) -> String {
             opt(w.gmacs_per_s, 1),
         ));
     }
-    // tract against onnxruntime, where both ran.
+    // The pure-Rust backends against onnxruntime, where both ran.
     let pairs: Vec<(&Row, &Row)> = r
         .rows
         .iter()
-        .filter(|w| w.backend == "tract")
+        .filter(|w| w.backend != "ort")
         .filter_map(|t| {
             r.rows
                 .iter()
@@ -562,10 +564,11 @@ fn markdown(r: &Report, a: &BenchArgs) -> String {
         })
         .collect();
     if !pairs.is_empty() {
-        s.push_str("\n| scale | threads | tract / ort, frame time | tract / ort, network time |\n|---|---|---|---|\n");
+        s.push_str("\n| backend | scale | threads | frame time / ort's | network time / ort's |\n|---|---|---|---|---|\n");
         for (t, o) in pairs {
             s.push_str(&format!(
-                "| x{} | {} | {:.2}x | {:.2}x |\n",
+                "| {} | x{} | {} | {:.2}x | {:.2}x |\n",
+                t.backend,
                 t.scale,
                 t.threads,
                 t.ms_total / o.ms_total,

@@ -48,9 +48,9 @@ pub struct DemoArgs {
     /// Up-scaling of the volume: 1, 2 or 4.
     #[arg(long, default_value_t = 4)]
     scale: usize,
-    /// Network backend: tract (pure Rust) or ort (onnxruntime, needs `--features ort`
-    /// and ORT_DYLIB_PATH).
-    #[arg(long, default_value = "tract")]
+    /// Network backend: native (pvhpose's own, pure Rust), tract (pure Rust) or ort
+    /// (onnxruntime, needs `--features ort` and ORT_DYLIB_PATH).
+    #[arg(long, default_value = "native")]
     backend: String,
     /// Rig preset that films the clip.
     #[arg(long, default_value = "ring8")]
@@ -84,6 +84,7 @@ fn bundled(rel: &str) -> PathBuf {
 
 fn backend(name: &str) -> CliResult<BackendKind> {
     match name {
+        "native" => Ok(BackendKind::Native),
         "tract" => Ok(BackendKind::Tract),
         #[cfg(feature = "ort")]
         "ort" => Ok(BackendKind::Ort),
@@ -94,7 +95,7 @@ fn backend(name: &str) -> CliResult<BackendKind> {
                 .to_string()
                 .into(),
         ),
-        other => Err(format!("--backend {other}: expected tract or ort").into()),
+        other => Err(format!("--backend {other}: expected native, tract or ort").into()),
     }
 }
 

@@ -70,7 +70,7 @@ fn outputs_for(net: &dyn Network) -> Vec<Vec<f32>> {
 }
 
 fn backends() -> Vec<BackendKind> {
-    let mut kinds = vec![BackendKind::Tract];
+    let mut kinds = vec![BackendKind::Tract, BackendKind::Native];
     if cfg!(feature = "ort") {
         // Probe once: a missing library is a note, not a failure.
         let probe = BackendOptions {

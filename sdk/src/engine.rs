@@ -8,19 +8,24 @@
 //! ```
 //!
 //! Everything a frame needs is allocated in [`Engine::new`]; in the steady state a frame
-//! allocates nothing on the heap on the matte path (tested with a counting allocator),
-//! as long as the backend does not (see [`crate::backend`]). People are processed one
-//! after the other at batch 1, the size tract is fast at.
+//! allocates nothing on the heap on the matte path with the default native backend
+//! (`tests/engine_alloc.rs` counts every thread's allocations over 130 frames at each
+//! scale: none). tract allocates its intermediate tensors per run, and onnxruntime a few
+//! small Rust-side buffers (see [`crate::backend`]). People are processed one after the
+//! other at batch 1.
 //!
 //! # Threads
 //!
 //! `Engine` is [`Send`]: move it to the thread that runs the camera loop. It is not
 //! `Sync` and [`Engine::process`] takes `&mut self`: one frame at a time per engine. For
 //! several rigs or streams, make one engine each (they share nothing but, for tract, the
-//! process-wide matrix-multiply thread pool). The PVH runs on the engine's own rayon pool
-//! of [`EngineOptions::threads`] threads; the network's threads are the backend's.
+//! process-wide matrix-multiply thread pool). The PVH and the subject search run on the
+//! engine's own team of [`EngineOptions::threads`] threads (started in `new`, asleep
+//! between frames); the network's threads are the backend's (the native backend's team
+//! is its own too).
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use nalgebra::{Point3, Vector3};
 
@@ -35,6 +40,7 @@ use crate::pvh::{Combine, PvhBuilder, PvhOptions};
 use crate::rig::Rig;
 use crate::skeleton::{Pose, NUM_JOINTS};
 use crate::track::{Tracker, HISTORY};
+use crate::workers::Workers;
 
 /// Voxels a side of the networks' input.
 pub const INPUT_RES: usize = 32;
@@ -69,7 +75,8 @@ pub struct EngineOptions {
     pub backend: BackendOptions,
     /// Temporal smoothing by the LSTM (per track).
     pub smoothing: bool,
-    /// Threads for the PVH and the subject search (the engine's own pool).
+    /// Threads for the PVH and the subject search (the engine's own team, the calling
+    /// thread included).
     pub threads: usize,
     /// How views are combined in the PVH. Robust with one tolerated view by default, as
     /// the models were trained: one camera with a hole cannot cut a limb off.
@@ -185,7 +192,8 @@ impl Person {
 pub struct Engine {
     rig: Rig,
     opts: EngineOptions,
-    pool: rayon::ThreadPool,
+    /// Keeps the PVH's thread team alive (the builders hold it too).
+    _team: Arc<Workers>,
     pvh: PvhBuilder,
     locator: Locator,
     net: Box<dyn Network>,
@@ -250,11 +258,10 @@ impl Engine {
                 });
             }
         }
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(o.threads)
-            .thread_name(|i| format!("pvhpose-{i}"))
-            .build()
-            .map_err(|e| Error::arg("threads", format!("cannot start the pool: {e}")))?;
+        let team = Arc::new(
+            Workers::new(o.threads)
+                .map_err(|e| Error::arg("threads", format!("cannot start the threads: {e}")))?,
+        );
         let pvh = PvhBuilder::new(
             rig,
             PvhOptions {
@@ -262,7 +269,8 @@ impl Engine {
                 min_views: 2.min(rig.len()),
                 threads: o.threads,
             },
-        )?;
+        )?
+        .with_team(Arc::clone(&team));
         let locator = Locator::new(rig, pvh.clone(), o.locate)?;
         let edge = o.locate.box_edge;
         let out_res = INPUT_RES * o.scale;
@@ -293,7 +301,7 @@ impl Engine {
             rig: rig.clone(),
             pose_scale: info.pose_scale_m() as f64,
             info,
-            pool,
+            _team: team,
             pvh,
             locator,
             net,
@@ -385,7 +393,7 @@ impl Engine {
             }
             None => {
                 let (locator, found) = (&mut self.locator, &mut self.found);
-                self.pool.install(|| locator.find(frame.mattes, found))?;
+                locator.find(frame.mattes, found)?;
                 self.centers.extend(
                     self.found
                         .iter()
@@ -472,7 +480,7 @@ impl Engine {
     fn run_person(&mut self, p: usize, mattes: &[MatteView<'_>]) -> Result<()> {
         let grid = Grid::for_rig(&self.rig, self.centers[p], self.edge, INPUT_RES)?;
         let (pvh, input) = (&self.pvh, &mut self.input);
-        self.pool.install(|| pvh.build_into(&grid, mattes, input))?;
+        pvh.build_into(&grid, mattes, input)?;
         self.clock.lap(Stage::Pvh);
         let person = &mut self.people[p];
         self.net.run(

@@ -97,10 +97,14 @@ pub enum pvh_pixel_format {
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum pvh_backend {
-    /// tract, pure Rust (default).
+    /// tract, pure Rust, any ONNX graph it supports.
     PVH_BACKEND_TRACT = 0,
     /// onnxruntime, loaded at run time (library built with the `ort` feature).
     PVH_BACKEND_ORT = 1,
+    /// pvhpose's own executor, pure Rust (the default in `pvh_engine_options_default`):
+    /// the fastest on the shipped models and the only backend with no heap allocation per
+    /// frame; it refuses a model with ops outside its set.
+    PVH_BACKEND_NATIVE = 2,
 }
 
 /// World axes, for a rig's up direction.
@@ -189,7 +193,7 @@ pub struct pvh_matte {
 pub struct pvh_engine_options {
     /// Up-scaling of the volume: 1, 2 (default) or 4.
     pub scale: u32,
-    /// Network backend (default tract).
+    /// Network backend (default native).
     pub backend: pvh_backend,
     /// Threads for the networks (0: one per core; default 2).
     pub network_threads: u32,
@@ -600,8 +604,8 @@ pub unsafe extern "C" fn pvh_rig_free(rig: *mut pvh_rig) {
     }
 }
 
-/// Fill `*options` with the defaults: x2, tract, 2 + 2 threads, bundled models, smoothing
-/// on, up to 4 people.
+/// Fill `*options` with the defaults: x2, the native backend, 2 + 2 threads, bundled
+/// models, smoothing on, up to 4 people.
 #[no_mangle]
 pub unsafe extern "C" fn pvh_engine_options_default(
     options: *mut pvh_engine_options,
@@ -611,7 +615,7 @@ pub unsafe extern "C" fn pvh_engine_options_default(
         let d = EngineOptions::default();
         *out = pvh_engine_options {
             scale: d.scale as u32,
-            backend: pvh_backend::PVH_BACKEND_TRACT,
+            backend: pvh_backend::PVH_BACKEND_NATIVE,
             network_threads: d.backend.threads.max(2) as u32,
             pvh_threads: d.threads as u32,
             model_dir: std::ptr::null(),
@@ -640,7 +644,7 @@ pub unsafe extern "C" fn pvh_engine_new(
             let raw_backend = unsafe { std::ptr::addr_of!(o.backend).cast::<u32>().read() };
             let kind = checked_enum(
                 raw_backend,
-                &[BackendKind::Tract, BackendKind::Ort],
+                &[BackendKind::Tract, BackendKind::Ort, BackendKind::Native],
                 "backend",
             )?;
             opts.scale = o.scale as usize;

@@ -40,6 +40,7 @@ pub mod resample;
 pub mod rig;
 pub mod skeleton;
 pub mod track;
+mod workers;
 
 pub use backend::{BackendKind, BackendOptions, ModelSource, Network};
 pub use camera::{Camera, Distortion, Intrinsics, Ray};

@@ -27,6 +27,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
+use crate::workers::Workers;
+
 use crate::camera::Camera;
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Volume, MAX_RES};
@@ -196,6 +198,22 @@ pub struct PvhBuilder {
     cameras: Vec<Camera>,
     proj: Vec<Proj>,
     opts: PvhOptions,
+    /// The engine's thread team, which (unlike a call into rayon from outside its pool)
+    /// allocates nothing per build; None: rayon's current pool.
+    team: Option<std::sync::Arc<Workers>>,
+}
+
+/// `out`'s start, shared by the team's tasks, each of which writes its own rows.
+struct SharedOut(*mut f32);
+
+// SAFETY: see the use in `build_slab_into`: tasks write disjoint rows.
+unsafe impl Sync for SharedOut {}
+
+impl SharedOut {
+    /// A method, so that closures capture the whole (Sync) wrapper, not its pointer.
+    fn at(&self, offset: usize) -> *mut f32 {
+        self.0.wrapping_add(offset)
+    }
 }
 
 /// Row geometry in one camera: camera-frame position of the row's first voxel and the
@@ -248,7 +266,14 @@ impl PvhBuilder {
             cameras: rig.cameras().to_vec(),
             proj: rig.cameras().iter().map(Proj::new).collect(),
             opts,
+            team: None,
         })
+    }
+
+    /// Builds on `team` (the engine's) instead of rayon's current pool.
+    pub(crate) fn with_team(mut self, team: std::sync::Arc<Workers>) -> PvhBuilder {
+        self.team = Some(team);
+        self
     }
 
     /// The options in use.
@@ -329,6 +354,21 @@ impl PvhBuilder {
             out.chunks_mut(n)
                 .enumerate()
                 .for_each(|item| row(&mut scratch, item));
+        } else if let Some(team) = &self.team {
+            // Tasks of whole z-slices (n rows each), a few per thread.
+            let rows = out.len() / n;
+            let per = n.max(rows.div_ceil(4 * team.threads()));
+            let base = SharedOut(out.as_mut_ptr());
+            team.run(rows.div_ceil(per), &|t| {
+                let mut scratch = RowScratch::new();
+                let (r0, r1) = (t * per, ((t + 1) * per).min(rows));
+                for r in r0..r1 {
+                    // SAFETY: task t alone writes rows r0..r1 of `out`, which outlives
+                    // the run (Workers::run returns when every task has).
+                    let chunk = unsafe { std::slice::from_raw_parts_mut(base.at(r * n), n) };
+                    row(&mut scratch, (r, chunk));
+                }
+            });
         } else {
             // One scratch per rayon job (not per row): it lives on the worker's stack.
             out.par_chunks_mut(n)

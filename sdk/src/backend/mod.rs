@@ -1,6 +1,10 @@
-//! Running pvhpose's networks: one small trait, two backends.
+//! Running pvhpose's networks: one small trait, three backends.
 //!
-//! - [`BackendKind::Tract`] (default): tract, pure Rust, always built in.
+//! - [`BackendKind::Native`] (default): pvhpose's own executor ([`NativeNetwork`]), pure
+//!   Rust, always built in; every buffer is made at load, so a run allocates nothing. It
+//!   runs the ops pvhpose's networks are made of and refuses any other graph at load.
+//! - [`BackendKind::Tract`]: tract, pure Rust, always built in; any ONNX graph tract
+//!   supports (e.g. the paper profile's ConvTranspose), at the cost of fresh tensors per op.
 //! - [`BackendKind::Ort`] (Cargo feature `ort`): onnxruntime, loaded at run time from a shared
 //!   library the integrator names ([`BackendOptions::ort_library`] or `ORT_DYLIB_PATH`), so
 //!   that nothing is downloaded at build time and nothing links to it. Faster on the
@@ -11,7 +15,7 @@
 //! everything a run needs. [`Network::run`] is shaped for the engine's per-frame loop: the
 //! caller owns the input and output buffers (flat, row-major, f32) and reuses them, and the
 //! network keeps its own state between runs; how much each backend still allocates per run is
-//! measured and documented on [`TractNetwork`] and `OrtNetwork`.
+//! measured and documented on [`NativeNetwork`] (nothing), [`TractNetwork`] and `OrtNetwork`.
 //!
 //! ```no_run
 //! use pvhpose::backend::{self, BackendOptions};
@@ -68,13 +72,15 @@ pub trait Network: Send {
 /// Which library runs the networks.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum BackendKind {
-    /// tract: pure Rust, always available.
-    #[default]
+    /// tract: pure Rust, always available, runs any ONNX graph it supports.
     Tract,
     /// onnxruntime, loaded at run time (needs the Cargo feature `ort`).
     Ort,
     /// pvhpose's own executor ([`NativeNetwork`]): pure Rust, nothing allocated per run,
-    /// for the ops pvhpose's networks use (any other graph is refused at load).
+    /// for the ops pvhpose's networks use (any other graph is refused at load). The
+    /// default: the fastest of the three on the shipped models (see the README's
+    /// measurements) and the only one with no heap allocation per frame.
+    #[default]
     Native,
 }
 

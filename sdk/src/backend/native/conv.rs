@@ -12,7 +12,7 @@
 //! channels. Positions that fall in the padding are computed and dropped when the tile
 //! grid is copied to the dense output (bias added in the accumulator, Relu in the copy).
 
-use super::workers::Workers;
+use crate::workers::Workers;
 
 /// The lane count of the tile's vectors (one AVX register of f32).
 const LANES: usize = 8;
@@ -110,7 +110,11 @@ impl Conv3d {
         let stride = match strides {
             [] => 1,
             [a, b, c] if a == b && b == c && (1..=4).contains(a) => *a as usize,
-            s => return Err(format!("strides {s:?}: only equal strides of 1 to 4 are supported")),
+            s => {
+                return Err(format!(
+                    "strides {s:?}: only equal strides of 1 to 4 are supported"
+                ))
+            }
         };
         let (pb, pe) = match pads {
             [] => ([0; 3], [0; 3]),
@@ -122,7 +126,10 @@ impl Conv3d {
         };
         if let Some(b) = bias {
             if b.len() != cout {
-                return Err(format!("{} bias values for {cout} output channels", b.len()));
+                return Err(format!(
+                    "{} bias values for {cout} output channels",
+                    b.len()
+                ));
             }
         }
         let in_dims = [in_shape[2], in_shape[3], in_shape[4]];
@@ -157,10 +164,7 @@ impl Conv3d {
         }
         let taps = tap_off.len();
         if w.len() != cout * cin * taps {
-            return Err(format!(
-                "{} weights for shape {w_shape:?}",
-                w.len()
-            ));
+            return Err(format!("{} weights for shape {w_shape:?}", w.len()));
         }
         let (ob, xb) = tile_shape(cout);
         let tile = xb * LANES;
@@ -205,7 +209,13 @@ impl Conv3d {
     }
 
     pub(super) fn output_shape(&self) -> Vec<usize> {
-        vec![1, self.cout, self.out_dims[0], self.out_dims[1], self.out_dims[2]]
+        vec![
+            1,
+            self.cout,
+            self.out_dims[0],
+            self.out_dims[1],
+            self.out_dims[2],
+        ]
     }
 
     /// Scratch this layer needs: (packed input, tile grid), in f32s.
@@ -363,6 +373,7 @@ fn kernel(ob: usize) -> Kernel {
 /// # Safety
 /// `a`'s pointers must cover block `blk`'s weights and bias, `cin` channels of the packed
 /// input up to `q0 + XB * LANES` past every tap offset, and the block's grid rows.
+#[allow(clippy::needless_range_loop)] // the register tile reads clearest indexed
 unsafe fn portable_tile<const OB: usize, const XB: usize>(a: &Tile, blk: usize, q0: usize) {
     let mut acc = [[[0.0f32; LANES]; XB]; OB];
     for (o, acc_o) in acc.iter_mut().enumerate() {
@@ -408,6 +419,7 @@ mod avx2 {
     /// # Safety
     /// As [`super::portable_tile`], and the CPU must support AVX2 and FMA.
     #[target_feature(enable = "avx2,fma")]
+    #[allow(clippy::needless_range_loop)]
     pub(super) unsafe fn tile<const OB: usize, const XB: usize>(a: &Tile, blk: usize, q0: usize) {
         unsafe {
             let mut acc = [[_mm256_setzero_ps(); XB]; OB];

@@ -596,7 +596,11 @@ impl Builder {
                     a.int("hidden_size", 0)?,
                 )?;
                 let (seq, hidden) = (lstm.seq, lstm.hidden);
-                let shapes = [vec![seq, 1, 1, hidden], vec![1, 1, hidden], vec![1, 1, hidden]];
+                let shapes = [
+                    vec![seq, 1, 1, hidden],
+                    vec![1, 1, hidden],
+                    vec![1, 1, hidden],
+                ];
                 let mut outputs = [None; 3];
                 for (i, s) in shapes.into_iter().enumerate() {
                     if node.output.get(i).is_some_and(|o| !o.is_empty()) {
@@ -719,17 +723,17 @@ fn reshape(src: &[usize], spec: &[i64], allowzero: bool) -> Result<Vec<usize>, S
                 infer = Some(i);
                 out.push(1);
             }
-            0 if !allowzero => out.push(
-                *src.get(i)
-                    .ok_or_else(|| format!("0 at position {i} copies a dimension {src:?} lacks"))?,
-            ),
+            0 if !allowzero => out
+                .push(*src.get(i).ok_or_else(|| {
+                    format!("0 at position {i} copies a dimension {src:?} lacks")
+                })?),
             d if d >= 0 => out.push(d as usize),
             d => return Err(format!("reshape to {spec:?}: bad dimension {d}")),
         }
     }
     let known: usize = out.iter().product();
     if let Some(i) = infer {
-        if known == 0 || n % known != 0 {
+        if known == 0 || !n.is_multiple_of(known) {
             return Err(format!("cannot reshape {src:?} to {spec:?}"));
         }
         out[i] = n / known;
@@ -821,8 +825,16 @@ fn broadcast_dims(a: &[usize], b: &[usize]) -> Result<Vec<usize>, String> {
     let r = a.len().max(b.len());
     (0..r)
         .map(|i| {
-            let x = if i + a.len() >= r { a[i + a.len() - r] } else { 1 };
-            let y = if i + b.len() >= r { b[i + b.len() - r] } else { 1 };
+            let x = if i + a.len() >= r {
+                a[i + a.len() - r]
+            } else {
+                1
+            };
+            let y = if i + b.len() >= r {
+                b[i + b.len() - r]
+            } else {
+                1
+            };
             match (x, y) {
                 (x, y) if x == y => Ok(x),
                 (1, y) => Ok(y),
@@ -837,7 +849,9 @@ fn broadcast_dims(a: &[usize], b: &[usize]) -> Result<Vec<usize>, String> {
 fn expand(data: &[f32], shape: &[usize], out: &[usize]) -> Vec<f32> {
     let r = out.len();
     let pad = r - shape.len();
-    let dims: Vec<usize> = (0..r).map(|i| if i < pad { 1 } else { shape[i - pad] }).collect();
+    let dims: Vec<usize> = (0..r)
+        .map(|i| if i < pad { 1 } else { shape[i - pad] })
+        .collect();
     let mut strides = vec![0usize; r];
     let mut s = 1;
     for i in (0..r).rev() {
@@ -881,7 +895,12 @@ impl Attrs<'_> {
 
     /// Refuses any attribute not in `known`: one we do not read could change the result.
     fn only(&self, known: &[&str]) -> Result<(), String> {
-        match self.0.attribute.iter().find(|a| !known.contains(&a.name.as_str())) {
+        match self
+            .0
+            .attribute
+            .iter()
+            .find(|a| !known.contains(&a.name.as_str()))
+        {
             Some(a) => Err(format!("attribute `{}` is not supported", a.name)),
             None => Ok(()),
         }
@@ -902,7 +921,8 @@ impl Attrs<'_> {
     fn string(&self, name: &str) -> Result<Option<String>, String> {
         self.find(name)
             .map(|a| {
-                String::from_utf8(a.s.clone()).map_err(|_| format!("attribute `{name}` is not UTF-8"))
+                String::from_utf8(a.s.clone())
+                    .map_err(|_| format!("attribute `{name}` is not UTF-8"))
             })
             .transpose()
     }
@@ -914,7 +934,10 @@ mod tests {
 
     #[test]
     fn reshape_infers_and_copies() {
-        assert_eq!(reshape(&[1, 32, 4, 4, 4], &[1, -1], false).unwrap(), vec![1, 2048]);
+        assert_eq!(
+            reshape(&[1, 32, 4, 4, 4], &[1, -1], false).unwrap(),
+            vec![1, 2048]
+        );
         assert_eq!(reshape(&[2, 3, 4], &[0, 12], false).unwrap(), vec![2, 12]);
         assert!(reshape(&[2, 3], &[4, -1], false).is_err());
         assert!(reshape(&[2, 3], &[-1, -1], false).is_err());

@@ -14,13 +14,12 @@
 mod conv;
 mod graph;
 mod ops;
-mod workers;
 
 use self::graph::{Binary, Operand, Plan, Step, Unary};
-use self::workers::Workers;
 use super::{guarded_run, BackendKind, Network};
 use crate::error::{Error, Result};
 use crate::model::ModelInfo;
+use crate::workers::Workers;
 
 /// A network run by the native executor. Thread-safety: `Send`, not shared (`run` takes
 /// `&mut self`); its worker threads are its own and stop when it is dropped.
@@ -187,8 +186,9 @@ impl NativeNetwork {
                         } => {
                             let x = &bufs[*input];
                             for o in 0..*outer {
-                                out[o * inner..][..*inner]
-                                    .copy_from_slice(&x[(o * axis_len + index) * inner..][..*inner]);
+                                out[o * inner..][..*inner].copy_from_slice(
+                                    &x[(o * axis_len + index) * inner..][..*inner],
+                                );
                             }
                         }
                         Step::Lstm { .. } => {}

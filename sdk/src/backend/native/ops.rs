@@ -34,7 +34,9 @@ impl Gemm {
             (s, _) => return Err(format!("B is {s:?}; expected a matrix")),
         };
         if kb != k {
-            return Err(format!("A {a_shape:?} and B {b_shape:?} (transB {trans_b}) do not fit"));
+            return Err(format!(
+                "A {a_shape:?} and B {b_shape:?} (transB {trans_b}) do not fit"
+            ));
         }
         let mut w = vec![0.0; n * k];
         for i in 0..n {
@@ -46,7 +48,13 @@ impl Gemm {
             None => vec![0.0; m * n],
             Some(c) if c.len() == n => (0..m * n).map(|i| beta * c[i % n]).collect(),
             Some(c) if c.len() == m * n => c.iter().map(|v| beta * v).collect(),
-            Some(c) => return Err(format!("C has {} values; expected {n} or {}", c.len(), m * n)),
+            Some(c) => {
+                return Err(format!(
+                    "C has {} values; expected {n} or {}",
+                    c.len(),
+                    m * n
+                ))
+            }
         };
         Ok(Gemm { m, n, k, w, c })
     }
@@ -61,8 +69,63 @@ impl Gemm {
     }
 }
 
-/// A dot product in 8 independent lanes (so that it vectorises without fast-math).
+/// A dot product: AVX2 + FMA where the CPU has them (the detection is cached by std),
+/// else 8 independent lanes in plain Rust.
 fn dot(a: &[f32], b: &[f32]) -> f32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the features were just detected.
+            return unsafe { dot_avx2(a, b) };
+        }
+    }
+    dot_portable(a, b)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn dot_avx2(a: &[f32], b: &[f32]) -> f32 {
+    use std::arch::x86_64::*;
+    let n = a.len().min(b.len());
+    let (mut acc0, mut acc1) = (_mm256_setzero_ps(), _mm256_setzero_ps());
+    let mut i = 0;
+    // SAFETY: every load is of 8 values starting below n - 7.
+    unsafe {
+        while i + 16 <= n {
+            acc0 = _mm256_fmadd_ps(
+                _mm256_loadu_ps(a.as_ptr().add(i)),
+                _mm256_loadu_ps(b.as_ptr().add(i)),
+                acc0,
+            );
+            acc1 = _mm256_fmadd_ps(
+                _mm256_loadu_ps(a.as_ptr().add(i + 8)),
+                _mm256_loadu_ps(b.as_ptr().add(i + 8)),
+                acc1,
+            );
+            i += 16;
+        }
+        if i + 8 <= n {
+            acc0 = _mm256_fmadd_ps(
+                _mm256_loadu_ps(a.as_ptr().add(i)),
+                _mm256_loadu_ps(b.as_ptr().add(i)),
+                acc0,
+            );
+            i += 8;
+        }
+        let mut lanes = [0.0f32; 8];
+        _mm256_storeu_ps(lanes.as_mut_ptr(), _mm256_add_ps(acc0, acc1));
+        lanes.iter().sum::<f32>()
+            + a[i..n]
+                .iter()
+                .zip(&b[i..n])
+                .map(|(x, y)| x * y)
+                .sum::<f32>()
+    }
+}
+
+/// [`dot`] in 8 independent lanes (so that it vectorises without fast-math).
+fn dot_portable(a: &[f32], b: &[f32]) -> f32 {
     let mut acc = [0.0f32; 8];
     let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
     let tail: f32 = ca
@@ -92,7 +155,11 @@ impl Transpose {
     pub(super) fn new(shape: &[usize], perm: &[usize]) -> Result<Transpose, String> {
         let r = shape.len();
         let mut seen = vec![false; r];
-        if perm.len() != r || perm.iter().any(|&p| p >= r || std::mem::replace(&mut seen[p], true)) {
+        if perm.len() != r
+            || perm
+                .iter()
+                .any(|&p| p >= r || std::mem::replace(&mut seen[p], true))
+        {
             return Err(format!("perm {perm:?} is not a permutation of {r} axes"));
         }
         let n: usize = shape.iter().product();
@@ -108,7 +175,12 @@ impl Transpose {
         let mut table = Vec::with_capacity(n);
         let mut idx = vec![0usize; r];
         for _ in 0..n {
-            table.push(idx.iter().zip(&out_strides).map(|(i, s)| i * s).sum::<usize>() as u32);
+            table.push(
+                idx.iter()
+                    .zip(&out_strides)
+                    .map(|(i, s)| i * s)
+                    .sum::<usize>() as u32,
+            );
             for d in (0..r).rev() {
                 idx[d] += 1;
                 if idx[d] < out_shape[d] {
@@ -265,17 +337,42 @@ mod tests {
     #[test]
     fn gemm_both_layouts_and_bias() {
         // x [1,3], B [2,3] transposed; y = x B' + c.
-        let g = Gemm::new(&[1, 3], &[2, 3], &[1., 2., 3., 4., 5., 6.], Some(vec![1., -1.]), 1.0, 1.0, true)
-            .unwrap();
+        let g = Gemm::new(
+            &[1, 3],
+            &[2, 3],
+            &[1., 2., 3., 4., 5., 6.],
+            Some(vec![1., -1.]),
+            1.0,
+            1.0,
+            true,
+        )
+        .unwrap();
         let mut y = [0.0; 2];
         g.run(&[1., 0., 2.], &mut y);
         assert_eq!(y, [1. + 7., -1. + 16.]);
-        let g = Gemm::new(&[1, 3], &[3, 2], &[1., 4., 2., 5., 3., 6.], None, 2.0, 1.0, false).unwrap();
+        let g = Gemm::new(
+            &[1, 3],
+            &[3, 2],
+            &[1., 4., 2., 5., 3., 6.],
+            None,
+            2.0,
+            1.0,
+            false,
+        )
+        .unwrap();
         g.run(&[1., 0., 2.], &mut y);
         assert_eq!(y, [14., 32.]);
         assert!(Gemm::new(&[1, 4], &[2, 3], &[0.; 6], None, 1.0, 1.0, true).is_err());
         let long: Vec<f32> = (0..21).map(|i| i as f32).collect();
-        assert_eq!(dot(&long, &long), (0..21).map(|i| (i * i) as f32).sum::<f32>());
+        let want = (0..21).map(|i| (i * i) as f32).sum::<f32>();
+        assert_eq!(dot(&long, &long), want);
+        assert_eq!(dot_portable(&long, &long), want);
+        for n in [0, 7, 8, 15, 16, 17, 40] {
+            assert_eq!(
+                dot(&long[..n.min(21)], &long[..n.min(21)]),
+                dot_portable(&long[..n.min(21)], &long[..n.min(21)])
+            );
+        }
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! A fixed team of threads for one network's runs: `run(n, f)` calls `f(0)..f(n-1)` spread
-//! over the team and the calling thread, and returns when all have returned.
+//! A fixed team of threads for the per-frame work (the PVH, a native network): `run(n, f)`
+//! calls `f(0)..f(n-1)` spread over the team and the calling thread, and returns when all
+//! have returned.
 //!
 //! Made at load, so that a run allocates nothing: one mutex, two condition variables and
 //! an atomic task counter (futexes on Linux). Spawning per run, or handing work to rayon
@@ -58,7 +59,7 @@ impl Shared {
 }
 
 /// A team of `threads - 1` workers plus the caller.
-pub(super) struct Workers {
+pub(crate) struct Workers {
     shared: Arc<Shared>,
     threads: Vec<JoinHandle<()>>,
 }
@@ -71,7 +72,7 @@ impl std::fmt::Debug for Workers {
 
 impl Workers {
     /// `threads` in all, the caller included (1: no thread is started).
-    pub(super) fn new(threads: usize) -> std::io::Result<Workers> {
+    pub(crate) fn new(threads: usize) -> std::io::Result<Workers> {
         let shared = Arc::new(Shared {
             state: Mutex::new(State {
                 generation: 0,
@@ -91,7 +92,7 @@ impl Workers {
         for k in 1..threads.max(1) {
             let shared = Arc::clone(&team.shared);
             let t = std::thread::Builder::new()
-                .name(format!("pvhpose-native-{k}"))
+                .name(format!("pvhpose-team-{k}"))
                 .spawn(move || worker(&shared))?;
             team.threads.push(t);
         }
@@ -99,22 +100,21 @@ impl Workers {
     }
 
     /// Threads in the team, the caller included.
-    pub(super) fn threads(&self) -> usize {
+    pub(crate) fn threads(&self) -> usize {
         self.threads.len() + 1
     }
 
     /// Runs `f(i)` for every `i < tasks` on the team; panics if any call panicked (after
     /// all have finished), which the backend's guard turns into an error.
-    pub(super) fn run(&self, tasks: usize, f: &(dyn Fn(usize) + Sync)) {
+    pub(crate) fn run(&self, tasks: usize, f: &(dyn Fn(usize) + Sync)) {
         if self.threads.is_empty() || tasks <= 1 {
             (0..tasks).for_each(f);
             return;
         }
         // SAFETY: only the lifetime is erased; this function does not return before
         // `busy` is back to 0, i.e. before every worker has stopped calling `f`.
-        let f: *const (dyn Fn(usize) + Sync + 'static) = unsafe {
-            std::mem::transmute::<*const (dyn Fn(usize) + Sync + '_), _>(f as *const _)
-        };
+        let f: *const (dyn Fn(usize) + Sync + 'static) =
+            unsafe { std::mem::transmute::<*const (dyn Fn(usize) + Sync + '_), _>(f as *const _) };
         let job = Job { f, tasks };
         {
             let mut st = self.shared.lock();
@@ -138,7 +138,7 @@ impl Workers {
             std::panic::resume_unwind(p);
         }
         if theirs {
-            panic!("a native-executor worker thread panicked");
+            panic!("a pvhpose worker thread panicked");
         }
     }
 }
