@@ -95,6 +95,36 @@ pub(super) enum Step {
     },
 }
 
+impl Step {
+    /// The buffer it writes (the LSTM's three: None).
+    pub(super) fn output(&self) -> Option<usize> {
+        match self {
+            Step::Conv { output, .. }
+            | Step::Unary { output, .. }
+            | Step::Binary { output, .. }
+            | Step::Gemm { output, .. }
+            | Step::Transpose { output, .. }
+            | Step::Gather { output, .. } => Some(*output),
+            Step::Lstm { .. } => None,
+        }
+    }
+
+    /// Whether it reads buffer `b`.
+    pub(super) fn reads(&self, b: usize) -> bool {
+        match self {
+            Step::Conv { input, .. }
+            | Step::Unary { input, .. }
+            | Step::Gemm { input, .. }
+            | Step::Transpose { input, .. }
+            | Step::Gather { input, .. }
+            | Step::Lstm { input, .. } => *input == b,
+            Step::Binary { a, b: other, .. } => {
+                *a == b || matches!(other, Operand::Buf(x) if *x == b)
+            }
+        }
+    }
+}
+
 /// The translated graph: buffer sizes, the input buffer, the steps, the output buffers.
 #[derive(Debug)]
 pub(super) struct Plan {

@@ -31,6 +31,8 @@ pub struct NativeNetwork {
     packed: Vec<f32>,
     grid: Vec<f32>,
     workers: Workers,
+    /// Per step: the graph output it writes straight into, if any.
+    direct: Vec<Option<usize>>,
 }
 
 impl std::fmt::Debug for NativeNetwork {
@@ -96,7 +98,9 @@ impl NativeNetwork {
         let workers = Workers::new(threads).map_err(|e| {
             backend_error(&origin, format!("could not start {threads} threads: {e}"))
         })?;
+        let direct = direct_outputs(&plan);
         Ok(NativeNetwork {
+            direct,
             buffers: plan.buffers.iter().map(|&n| vec![0.0; n]).collect(),
             info,
             plan,
@@ -120,110 +124,133 @@ impl NativeNetwork {
             }
         }
         self.buffers[self.plan.input].copy_from_slice(input);
-        for step in &mut self.plan.steps {
-            let out_of = |s: &Step| match s {
-                Step::Conv { output, .. }
-                | Step::Unary { output, .. }
-                | Step::Binary { output, .. }
-                | Step::Gemm { output, .. }
-                | Step::Transpose { output, .. }
-                | Step::Gather { output, .. } => Some(*output),
-                Step::Lstm { .. } => None,
-            };
-            match out_of(&*step) {
-                Some(o) => {
-                    // The output is taken out of the list (no allocation: an empty Vec is
-                    // left) so that the inputs can be borrowed beside it.
-                    let mut out = std::mem::take(&mut self.buffers[o]);
-                    let bufs = &self.buffers;
-                    match &*step {
-                        Step::Conv { conv, input, .. } => conv.run(
-                            &bufs[*input],
-                            &mut out,
-                            &mut self.packed,
-                            &mut self.grid,
-                            &self.workers,
-                        ),
-                        Step::Unary { op, input, .. } => match op {
-                            Unary::Relu => ops::relu(&bufs[*input], &mut out),
-                            Unary::Sigmoid => ops::sigmoid(&bufs[*input], &mut out),
-                        },
-                        Step::Binary { op, a, b, .. } => {
-                            let a = &bufs[*a];
-                            let f = match op {
-                                Binary::Add => |x: f32, y: f32| x + y,
-                                Binary::Mul => |x: f32, y: f32| x * y,
-                            };
-                            match b {
-                                Operand::Buf(b) => {
-                                    for ((o, &x), &y) in out.iter_mut().zip(a).zip(&bufs[*b]) {
-                                        *o = f(x, y);
-                                    }
-                                }
-                                Operand::Const(c) => {
-                                    for ((o, &x), &y) in out.iter_mut().zip(a).zip(c) {
-                                        *o = f(x, y);
-                                    }
-                                }
-                                Operand::Scalar(y) => {
-                                    for (o, &x) in out.iter_mut().zip(a) {
-                                        *o = f(x, *y);
-                                    }
-                                }
-                            }
-                        }
-                        Step::Gemm { gemm, input, .. } => gemm.run(&bufs[*input], &mut out),
-                        Step::Transpose {
-                            transpose, input, ..
-                        } => transpose.run(&bufs[*input], &mut out),
-                        Step::Gather {
-                            input,
-                            outer,
-                            axis_len,
-                            inner,
-                            index,
-                            ..
-                        } => {
-                            let x = &bufs[*input];
-                            for o in 0..*outer {
-                                out[o * inner..][..*inner].copy_from_slice(
-                                    &x[(o * axis_len + index) * inner..][..*inner],
-                                );
-                            }
-                        }
-                        Step::Lstm { .. } => {}
+        let mut scratch = Scratch {
+            packed: &mut self.packed,
+            grid: &mut self.grid,
+            workers: &self.workers,
+        };
+        for (step, direct) in self.plan.steps.iter_mut().zip(&self.direct) {
+            if let Step::Lstm {
+                lstm,
+                input,
+                outputs: outs,
+            } = step
+            {
+                let mut taken: [Vec<f32>; 3] = Default::default();
+                for (t, o) in taken.iter_mut().zip(outs.iter()) {
+                    if let Some(o) = o {
+                        *t = std::mem::take(&mut self.buffers[*o]);
                     }
+                }
+                let [y, yh, yc] = &mut taken;
+                lstm.run(&self.buffers[*input], some(y), some(yh), some(yc));
+                for (t, o) in taken.into_iter().zip(outs.iter()) {
+                    if let Some(o) = o {
+                        self.buffers[*o] = t;
+                    }
+                }
+                continue;
+            }
+            let Some(o) = step.output() else { continue };
+            match direct {
+                // A graph output no later step reads is written straight into the
+                // caller's buffer (the x4 volume is 8 MB: no copy).
+                Some(k) => run_step(step, &self.buffers, outputs[*k], &mut scratch),
+                None => {
+                    // Taken out of the list (an empty Vec is left: no allocation) so that
+                    // the inputs can be borrowed beside it.
+                    let mut out = std::mem::take(&mut self.buffers[o]);
+                    run_step(step, &self.buffers, &mut out, &mut scratch);
                     self.buffers[o] = out;
                 }
-                None => {
-                    if let Step::Lstm {
-                        lstm,
-                        input,
-                        outputs,
-                    } = step
-                    {
-                        let mut taken: [Vec<f32>; 3] = Default::default();
-                        for (t, o) in taken.iter_mut().zip(outputs.iter()) {
-                            if let Some(o) = o {
-                                *t = std::mem::take(&mut self.buffers[*o]);
-                            }
-                        }
-                        let [y, yh, yc] = &mut taken;
-                        lstm.run(&self.buffers[*input], some(y), some(yh), some(yc));
-                        for (t, o) in taken.into_iter().zip(outputs.iter()) {
-                            if let Some(o) = o {
-                                self.buffers[*o] = t;
-                            }
-                        }
+            }
+        }
+        for (k, (dst, &b)) in outputs.iter_mut().zip(&self.plan.outputs).enumerate() {
+            if !self.direct.contains(&Some(k)) {
+                dst.copy_from_slice(&self.buffers[b]);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What a convolution needs besides its buffers.
+struct Scratch<'a> {
+    packed: &'a mut [f32],
+    grid: &'a mut [f32],
+    workers: &'a Workers,
+}
+
+/// One step (all but the LSTM) from `bufs` into `out`.
+fn run_step(step: &Step, bufs: &[Vec<f32>], out: &mut [f32], s: &mut Scratch<'_>) {
+    match step {
+        Step::Conv { conv, input, .. } => {
+            conv.run(&bufs[*input], out, s.packed, s.grid, s.workers);
+        }
+        Step::Unary { op, input, .. } => match op {
+            Unary::Relu => ops::relu(&bufs[*input], out),
+            Unary::Sigmoid => ops::sigmoid(&bufs[*input], out),
+        },
+        Step::Binary { op, a, b, .. } => {
+            let a = &bufs[*a];
+            let f = match op {
+                Binary::Add => |x: f32, y: f32| x + y,
+                Binary::Mul => |x: f32, y: f32| x * y,
+            };
+            match b {
+                Operand::Buf(b) => {
+                    for ((o, &x), &y) in out.iter_mut().zip(a).zip(&bufs[*b]) {
+                        *o = f(x, y);
+                    }
+                }
+                Operand::Const(c) => {
+                    for ((o, &x), &y) in out.iter_mut().zip(a).zip(c) {
+                        *o = f(x, y);
+                    }
+                }
+                Operand::Scalar(y) => {
+                    for (o, &x) in out.iter_mut().zip(a) {
+                        *o = f(x, *y);
                     }
                 }
             }
         }
-        for (dst, &b) in outputs.iter_mut().zip(&self.plan.outputs) {
-            dst.copy_from_slice(&self.buffers[b]);
+        Step::Gemm { gemm, input, .. } => gemm.run(&bufs[*input], out),
+        Step::Transpose {
+            transpose, input, ..
+        } => transpose.run(&bufs[*input], out),
+        Step::Gather {
+            input,
+            outer,
+            axis_len,
+            inner,
+            index,
+            ..
+        } => {
+            let x = &bufs[*input];
+            for o in 0..*outer {
+                out[o * inner..][..*inner]
+                    .copy_from_slice(&x[(o * axis_len + index) * inner..][..*inner]);
+            }
         }
-        Ok(())
+        Step::Lstm { .. } => {}
     }
+}
+
+/// Per step, the graph output `k` it may write straight into: its buffer is output `k`,
+/// no other output and not the input, and no later step reads it.
+fn direct_outputs(plan: &Plan) -> Vec<Option<usize>> {
+    plan.steps
+        .iter()
+        .enumerate()
+        .map(|(i, step)| {
+            let o = step.output()?;
+            let mut ks = plan.outputs.iter().enumerate().filter(|(_, &b)| b == o);
+            let (k, _) = ks.next()?;
+            let later = plan.steps[i + 1..].iter().any(|s| s.reads(o));
+            (ks.next().is_none() && o != plan.input && !later).then_some(k)
+        })
+        .collect()
 }
 
 /// A taken-out output buffer, or None where the graph does not use that output.

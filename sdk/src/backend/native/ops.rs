@@ -209,10 +209,64 @@ pub(super) fn relu(x: &[f32], y: &mut [f32]) {
     }
 }
 
+/// The logistic function over a slice: 8 at a time with AVX2 + FMA where the CPU has them
+/// (the x4 volume is 2 M values, where libm's `expf` one by one cost 9 % of the run).
 pub(super) fn sigmoid(x: &[f32], y: &mut [f32]) {
-    for (o, &v) in y.iter_mut().zip(x) {
+    let n = x.len().min(y.len());
+    let mut done = 0;
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the features were just detected; it reads and writes below n.
+            done = unsafe { sigmoid_avx2(&x[..n], &mut y[..n]) };
+        }
+    }
+    for (o, &v) in y[done..n].iter_mut().zip(&x[done..n]) {
         *o = sigmoid1(v);
     }
+}
+
+/// `1 / (1 + exp(-x))` for the whole 8-value chunks of `x`; returns how many were done.
+/// exp by Cody-Waite range reduction and Cephes' degree-5 polynomial (relative error about
+/// 2e-7, against 1e-4 allowed on the volume).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn sigmoid_avx2(x: &[f32], y: &mut [f32]) -> usize {
+    use std::arch::x86_64::*;
+    let n = x.len() / 8 * 8;
+    let c = |v: f32| _mm256_set1_ps(v);
+    for i in (0..n).step_by(8) {
+        // SAFETY: i + 8 <= n <= both lengths.
+        unsafe {
+            let v = _mm256_loadu_ps(x.as_ptr().add(i));
+            // e = exp(-v), with -v clamped where expf over/underflows.
+            let t = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(c(0.0), v), c(-87.3)), c(88.3));
+            let k = _mm256_round_ps(
+                _mm256_mul_ps(t, c(std::f32::consts::LOG2_E)),
+                _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC,
+            );
+            let r = _mm256_fnmadd_ps(k, c(0.693_359_4), t);
+            let r = _mm256_fnmadd_ps(k, c(-2.121_944_4e-4), r);
+            let mut p = c(1.987_569_1e-4);
+            p = _mm256_fmadd_ps(p, r, c(1.398_2e-3));
+            p = _mm256_fmadd_ps(p, r, c(8.333_452e-3));
+            p = _mm256_fmadd_ps(p, r, c(4.166_579_6e-2));
+            p = _mm256_fmadd_ps(p, r, c(0.166_666_65));
+            p = _mm256_fmadd_ps(p, r, c(0.5));
+            let e = _mm256_fmadd_ps(_mm256_mul_ps(p, r), r, _mm256_add_ps(r, c(1.0)));
+            let scale = _mm256_castsi256_ps(_mm256_slli_epi32(
+                _mm256_add_epi32(_mm256_cvtps_epi32(k), _mm256_set1_epi32(127)),
+                23,
+            ));
+            let e = _mm256_mul_ps(e, scale);
+            _mm256_storeu_ps(
+                y.as_mut_ptr().add(i),
+                _mm256_div_ps(c(1.0), _mm256_add_ps(c(1.0), e)),
+            );
+        }
+    }
+    n
 }
 
 fn sigmoid1(v: f32) -> f32 {
@@ -371,6 +425,33 @@ mod tests {
             assert_eq!(
                 dot(&long[..n.min(21)], &long[..n.min(21)]),
                 dot_portable(&long[..n.min(21)], &long[..n.min(21)])
+            );
+        }
+    }
+
+    #[test]
+    fn sigmoid_matches_the_definition_everywhere() {
+        let x: Vec<f32> = (-2000..=2000)
+            .map(|i| i as f32 * 0.05)
+            .chain([
+                f32::MAX,
+                f32::MIN,
+                1e-30,
+                -1e-30,
+                0.0,
+                89.0,
+                -89.0,
+                200.0,
+                -200.0,
+            ])
+            .collect();
+        let mut y = vec![f32::NAN; x.len()];
+        sigmoid(&x, &mut y);
+        for (&v, &s) in x.iter().zip(&y) {
+            let want = 1.0 / (1.0 + (-(v as f64)).exp());
+            assert!(
+                (s as f64 - want).abs() <= 1e-6 * want.max(1e-30) + 1e-37 && s.is_finite(),
+                "sigmoid({v}) = {s}, expected {want}"
             );
         }
     }
