@@ -1,9 +1,10 @@
 //! The engine end to end: a held-out motion clip (a subject and a performance no model
 //! saw in training) filmed by the data engine on `ring8` with realistic matte faults, run
 //! frame by frame through the bundled models; and every kind of bad input, after which the
-//! engine must still work.
+//! engine must still work; and the native and tract backends giving the same people.
 
 use nalgebra::Point3;
+use pvhpose::backend::{BackendKind, BackendOptions};
 use pvhpose::engine::{Engine, EngineOptions, Frame};
 use pvhpose::skeleton::Pose;
 use pvhpose::{Error, MatteView};
@@ -333,5 +334,45 @@ fn two_people_each_found_tracked_and_posed() {
     );
     for e in err {
         assert!(e < MPJPE_BOUND_MM, "MPJPE {e:.1} mm");
+    }
+}
+
+#[test]
+fn native_and_tract_engines_agree_frame_by_frame() {
+    // The same frames through the default (native) backend and through tract: the same
+    // person, joints within 0.05 mm, volumes within 1e-4 (the parity tolerance).
+    let (gen, samples) = clip_frames(4);
+    let make = |kind| {
+        let opts = EngineOptions {
+            backend: BackendOptions {
+                kind,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        Engine::new(gen.rig(), opts).unwrap()
+    };
+    let (mut native, mut tract) = (make(BackendKind::Native), make(BackendKind::Tract));
+    for s in &samples {
+        let v = views(&gen, s);
+        let a: Vec<(Pose, Vec<f32>)> = native
+            .process(&Frame::new(&v))
+            .unwrap()
+            .iter()
+            .map(|p| (p.joints, p.volume().to_vec()))
+            .collect();
+        let b = tract.process(&Frame::new(&v)).unwrap();
+        assert_eq!(a.len(), 1);
+        assert_eq!(b.len(), 1);
+        let d = mpjpe_mm(&a[0].0, &b[0].joints);
+        let dv = a[0]
+            .1
+            .iter()
+            .zip(b[0].volume())
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0f32, f32::max);
+        println!("native vs tract: joints {d:.4} mm, volume {dv:.2e}");
+        assert!(d < 0.05, "joints differ by {d} mm");
+        assert!(dv <= 1e-4, "volumes differ by {dv}");
     }
 }
