@@ -48,7 +48,8 @@ int main(int argc, char **argv) {
     check(pvh_rig_from_file(argv[1], PVH_UNIT_DEFAULT, PVH_AXIS_INFER, &rig), "calibration");
     check(pvh_rig_camera_count(rig, &cams), "camera count");
 
-    /* 2. The engine: defaults are x2 volumes, tract, 2 threads, the bundled models, smoothing on. */
+    /* 2. The engine: defaults are x2 volumes, the native backend, 2 threads, the bundled
+     *    models, smoothing on. */
     check(pvh_engine_options_default(&opts), "options");
     check(pvh_engine_new(rig, &opts, &engine), "engine");
 

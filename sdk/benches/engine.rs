@@ -78,13 +78,15 @@ fn clip() -> (Rig, Vec<Vec<Vec<u8>>>) {
 fn backends() -> Vec<BackendKind> {
     if !cfg!(feature = "ort") {
         eprintln!("engine bench: skipping onnxruntime (built without the `ort` feature)");
-        return vec![BackendKind::Tract];
+        return vec![BackendKind::Native, BackendKind::Tract];
     }
     match std::env::var_os("ORT_DYLIB_PATH") {
-        Some(p) if std::path::Path::new(&p).is_file() => vec![BackendKind::Tract, BackendKind::Ort],
+        Some(p) if std::path::Path::new(&p).is_file() => {
+            vec![BackendKind::Native, BackendKind::Tract, BackendKind::Ort]
+        }
         _ => {
             eprintln!("engine bench: skipping onnxruntime (ORT_DYLIB_PATH names no file)");
-            vec![BackendKind::Tract]
+            vec![BackendKind::Native, BackendKind::Tract]
         }
     }
 }

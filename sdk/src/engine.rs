@@ -63,8 +63,8 @@ pub enum Models {
     },
 }
 
-/// How the engine is set up. `Default` gives x2, tract, the bundled models, smoothing on,
-/// two threads.
+/// How the engine is set up. `Default` gives x2, the native backend, the bundled models,
+/// smoothing on, two threads.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EngineOptions {
     /// Up-scaling of the output volume: 1, 2 or 4 (32^3, 64^3 or 128^3).
