@@ -201,6 +201,9 @@ impl OrtNetwork {
                 .map_err(|e| e.to_string())
                 .and_then(|b| b.with_intra_threads(threads).map_err(|e| e.to_string()))
                 .and_then(|b| b.with_inter_threads(1).map_err(|e| e.to_string()))
+                // Idle intra-op threads sleep instead of spin-waiting: spinning took the
+                // second core from the engine's PVH and search between network runs.
+                .and_then(|b| b.with_intra_op_spinning(false).map_err(|e| e.to_string()))
                 .and_then(|b| b.with_parallel_execution(false).map_err(|e| e.to_string()))
                 .and_then(|mut b| b.commit_from_memory(bytes).map_err(|e| e.to_string()))
                 .map_err(fail("onnxruntime could not load the model"))?;
