@@ -28,16 +28,18 @@ fn source<'a>(bytes: &'a [u8], name: &'a str) -> ModelSource<'a> {
     ModelSource::Bytes { bytes, name }
 }
 
-fn tract() -> BackendOptions {
+/// The default backend (native), one thread: the checks below are made before any
+/// backend sees the model, so they hold for all three.
+fn one_thread() -> BackendOptions {
     BackendOptions {
         threads: 1,
         ..BackendOptions::default()
     }
 }
 
-/// Loads with tract and returns the error; panics (the test fails) if it loads.
+/// Loads with the default backend and returns the error; panics (the test fails) if it loads.
 fn load_err(bytes: &[u8], name: &str) -> Error {
-    match backend::load(source(bytes, name), &tract()) {
+    match backend::load(source(bytes, name), &one_thread()) {
         Ok(_) => panic!("{name}: loaded; expected an error"),
         Err(e) => e,
     }
@@ -158,7 +160,7 @@ fn files_that_are_not_onnx() {
 fn onnx_without_pvhpose_metadata() {
     let path = data("models/no-metadata.onnx");
     let shown = path.display().to_string();
-    let e = backend::load(&path, &tract())
+    let e = backend::load(&path, &one_thread())
         .err()
         .expect("no-metadata.onnx loaded");
     let p = invalid_model(e, &shown);
@@ -177,7 +179,7 @@ fn onnx_without_pvhpose_metadata() {
 
 #[test]
 fn missing_file_is_io() {
-    let e = backend::load(Path::new("/nonexistent/pvhpose-x9.onnx"), &tract())
+    let e = backend::load(Path::new("/nonexistent/pvhpose-x9.onnx"), &one_thread())
         .err()
         .expect("loaded a missing file");
     assert!(matches!(e, Error::Io { .. }), "{e:?}");
@@ -327,7 +329,7 @@ fn model_not_shipped() {
 
 #[test]
 fn wrong_buffer_lengths() {
-    let mut net = backend::load(bundled::lstm().unwrap().source(), &tract()).unwrap();
+    let mut net = backend::load(bundled::lstm().unwrap().source(), &one_thread()).unwrap();
     let input = vec![0.0f32; 5 * 78];
     let mut pose = vec![0.0f32; 78];
 

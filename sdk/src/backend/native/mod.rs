@@ -64,8 +64,14 @@ impl NativeNetwork {
             .graph
             .as_ref()
             .ok_or_else(|| backend_error(&origin, "the model has no graph".into()))?;
-        let plan = graph::plan(graph, info.input().shape(), info.graph_outputs())
-            .map_err(|e| backend_error(&origin, format!("cannot run this graph: {e}")))?;
+        // Every size is checked while planning; a panic must still not cross into the
+        // caller whatever the file holds: the last line of defence.
+        let planned = std::panic::catch_unwind(|| {
+            graph::plan(graph, info.input().shape(), info.graph_outputs())
+        })
+        .unwrap_or_else(|p| Err(format!("planning panicked: {}", super::panic_message(&*p))));
+        let plan =
+            planned.map_err(|e| backend_error(&origin, format!("cannot run this graph: {e}")))?;
         drop(proto);
         // The plan's sizes must be the metadata's, so that a run never writes a wrong size.
         let sized = |buf: usize, spec: &crate::model::TensorSpec, what: &str| {
