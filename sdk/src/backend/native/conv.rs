@@ -23,8 +23,8 @@ pub(super) struct Conv3d {
     cout: usize,
     /// Output channels per tile (the weights are padded with zeros to a multiple).
     ob: usize,
-    /// Vectors per tile along the grid.
-    xb: usize,
+    /// Grid positions per tile (vectors per tile x lanes).
+    tile: usize,
     blocks: usize,
     stride: usize,
     in_dims: [usize; 3],
@@ -54,7 +54,7 @@ impl std::fmt::Debug for Conv3d {
             .field("in_dims", &self.in_dims)
             .field("out_dims", &self.out_dims)
             .field("stride", &self.stride)
-            .field("tile", &(self.ob, self.xb))
+            .field("tile", &(self.ob, self.tile))
             .field("relu", &self.relu)
             .finish_non_exhaustive()
     }
@@ -93,6 +93,21 @@ impl Conv3d {
         strides: &[i64],
         pads: &[i64],
         relu: bool,
+    ) -> Result<Conv3d, String> {
+        Conv3d::with_isa(in_shape, w_shape, w, bias, strides, pads, relu, Isa::best())
+    }
+
+    /// As [`Conv3d::new`] with the tile kernel for `isa` (tests compare them all).
+    #[allow(clippy::too_many_arguments)]
+    fn with_isa(
+        in_shape: &[usize],
+        w_shape: &[usize],
+        w: &[f32],
+        bias: Option<&[f32]>,
+        strides: &[i64],
+        pads: &[i64],
+        relu: bool,
+        isa: Isa,
     ) -> Result<Conv3d, String> {
         if in_shape.len() != 5 || in_shape[0] != 1 {
             return Err(format!(
@@ -166,8 +181,7 @@ impl Conv3d {
         if w.len() != cout * cin * taps {
             return Err(format!("{} weights for shape {w_shape:?}", w.len()));
         }
-        let (ob, xb) = tile_shape(cout);
-        let tile = xb * LANES;
+        let (kernel, ob, tile) = isa.kernel(cout);
         let blocks = cout.div_ceil(ob);
         let q_len = (out_dims[0] - 1) * plane + (out_dims[1] - 1) * grid_dims[2] + out_dims[2];
         let q_round = q_len.div_ceil(tile) * tile;
@@ -190,7 +204,6 @@ impl Conv3d {
             cin,
             cout,
             ob,
-            xb,
             blocks,
             stride,
             in_dims,
@@ -204,7 +217,8 @@ impl Conv3d {
             weights,
             bias: b,
             relu,
-            kernel: kernel(ob),
+            tile,
+            kernel,
         })
     }
 
@@ -264,7 +278,7 @@ impl Conv3d {
             chan_stride: self.chan_stride,
             q_round: self.q_round,
         };
-        let tile_len = self.xb * LANES;
+        let tile_len = self.tile;
         let per_block = self.q_round / tile_len;
         // Tasks of several tiles each, enough of them to balance two or more workers.
         let chunk = per_block.div_ceil(16).max(1);
@@ -334,38 +348,81 @@ impl Conv3d {
     }
 }
 
-/// Output channels and vectors per tile: about 12 accumulators (of 16 AVX registers).
-fn tile_shape(cout: usize) -> (usize, usize) {
-    match cout {
-        1 => (1, 8),
-        2 => (2, 6),
-        3 => (3, 4),
-        c if c % 4 == 0 => (4, 3),
-        c if c % 3 == 0 => (3, 4),
-        c if c % 2 == 0 => (2, 6),
-        _ => (4, 3),
-    }
+/// Which tile kernel: chosen once at load from what the CPU has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Isa {
+    Portable,
+    #[cfg(target_arch = "x86_64")]
+    Avx2,
+    #[cfg(target_arch = "x86_64")]
+    Avx512,
 }
 
-fn kernel(ob: usize) -> Kernel {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+impl Isa {
+    fn best() -> Isa {
+        Isa::available().last().copied().unwrap_or(Isa::Portable)
+    }
+
+    /// Every kernel this CPU can run, slowest first.
+    fn available() -> Vec<Isa> {
+        #[allow(unused_mut)]
+        let mut v = vec![Isa::Portable];
+        #[cfg(target_arch = "x86_64")]
         {
-            return Kernel(match ob {
-                1 => avx2::tile::<1, 8>,
-                2 => avx2::tile::<2, 6>,
-                3 => avx2::tile::<3, 4>,
-                _ => avx2::tile::<4, 3>,
-            });
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("fma") {
+                v.push(Isa::Avx2);
+            }
+            if has!("avx512f") {
+                v.push(Isa::Avx512);
+            }
+        }
+        v
+    }
+
+    /// The kernel for `cout` output channels: (kernel, channels per tile, positions per
+    /// tile). Tiles hold about 12 accumulators of the 16 AVX registers, 24 of the 32
+    /// AVX-512 ones; the channel count is picked to waste the fewest padded channels.
+    fn kernel(self, cout: usize) -> (Kernel, usize, usize) {
+        let ob = match cout {
+            1..=3 => cout,
+            c if c % 4 == 0 => 4,
+            c if c % 3 == 0 => 3,
+            c if c % 2 == 0 => 2,
+            _ => 4,
+        };
+        match self {
+            Isa::Portable => {
+                let (k, xb): (KernelFn, usize) = match ob {
+                    1 => (portable_tile::<1, 8>, 8),
+                    2 => (portable_tile::<2, 6>, 6),
+                    3 => (portable_tile::<3, 4>, 4),
+                    _ => (portable_tile::<4, 3>, 3),
+                };
+                (Kernel(k), ob, xb * LANES)
+            }
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx2 => {
+                let (k, xb): (KernelFn, usize) = match ob {
+                    1 => (avx2::tile::<1, 8>, 8),
+                    2 => (avx2::tile::<2, 6>, 6),
+                    3 => (avx2::tile::<3, 4>, 4),
+                    _ => (avx2::tile::<4, 3>, 3),
+                };
+                (Kernel(k), ob, xb * LANES)
+            }
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx512 => {
+                let (k, xb): (KernelFn, usize) = match ob {
+                    1 => (avx512::tile::<1, 12>, 12),
+                    2 => (avx512::tile::<2, 10>, 10),
+                    3 => (avx512::tile::<3, 8>, 8),
+                    _ => (avx512::tile::<4, 6>, 6),
+                };
+                (Kernel(k), ob, xb * avx512::LANES)
+            }
         }
     }
-    Kernel(match ob {
-        1 => portable_tile::<1, 8>,
-        2 => portable_tile::<2, 6>,
-        3 => portable_tile::<3, 4>,
-        _ => portable_tile::<4, 3>,
-    })
 }
 
 /// The tile kernel in plain Rust (any CPU; what the AVX2 one must agree with).
@@ -454,6 +511,53 @@ mod avx2 {
     }
 }
 
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use super::Tile;
+    use std::arch::x86_64::*;
+
+    pub(super) const LANES: usize = 16;
+
+    /// The tile kernel with AVX-512 (16 lanes, 32 registers; chosen when the CPU has it).
+    ///
+    /// # Safety
+    /// As [`super::portable_tile`] with 16-lane vectors, and the CPU must support AVX-512F.
+    #[target_feature(enable = "avx512f")]
+    #[allow(clippy::needless_range_loop)]
+    pub(super) unsafe fn tile<const OB: usize, const XB: usize>(a: &Tile, blk: usize, q0: usize) {
+        unsafe {
+            let mut acc = [[_mm512_setzero_ps(); XB]; OB];
+            for (o, acc_o) in acc.iter_mut().enumerate() {
+                let b = _mm512_set1_ps(*a.bias.add(blk * OB + o));
+                for v in acc_o.iter_mut() {
+                    *v = b;
+                }
+            }
+            let mut w = a.weights.add(blk * a.cin * a.taps * OB);
+            for ic in 0..a.cin {
+                let base = a.input.add(ic * a.chan_stride + q0);
+                for t in 0..a.taps {
+                    let src = base.add(*a.tap_off.add(t));
+                    let wt: [__m512; OB] = std::array::from_fn(|o| _mm512_set1_ps(*w.add(o)));
+                    for j in 0..XB {
+                        let v = _mm512_loadu_ps(src.add(j * LANES));
+                        for o in 0..OB {
+                            acc[o][j] = _mm512_fmadd_ps(wt[o], v, acc[o][j]);
+                        }
+                    }
+                    w = w.add(OB);
+                }
+            }
+            for (o, acc_o) in acc.iter().enumerate() {
+                let dst = a.grid.add((blk * OB + o) * a.q_round + q0);
+                for (j, v) in acc_o.iter().enumerate() {
+                    _mm512_storeu_ps(dst.add(j * LANES), *v);
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -525,7 +629,9 @@ mod tests {
     }
 
     #[test]
-    fn matches_the_definition_for_every_tile_shape_stride_and_size() {
+    fn every_kernel_matches_the_definition_for_every_tile_shape_stride_and_size() {
+        // The CPUs here have AVX-512: all three kernels are checked (printed).
+        println!("kernels: {:?}", Isa::available());
         let workers = Workers::new(2).unwrap();
         // (cin, cout, dims, k, stride, pad): odd sizes, every tile shape, strides 1 and 2.
         let cases = [
@@ -543,8 +649,11 @@ mod tests {
             let w = pseudo(cout * cin * k * k * k, 100 + n as u32);
             let bias = pseudo(cout, 200 + n as u32);
             let (want, od) = reference(&input, dims, cin, &w, cout, k, &bias, stride, pad);
-            for relu in [false, true] {
-                let conv = Conv3d::new(
+            for (relu, isa) in [false, true]
+                .into_iter()
+                .flat_map(|r| Isa::available().into_iter().map(move |i| (r, i)))
+            {
+                let conv = Conv3d::with_isa(
                     &[1, cin, dims[0], dims[1], dims[2]],
                     &[cout, cin, k, k, k],
                     &w,
@@ -552,6 +661,7 @@ mod tests {
                     &[stride as i64; 3],
                     &[pad as i64; 6],
                     relu,
+                    isa,
                 )
                 .unwrap();
                 assert_eq!(conv.output_shape(), vec![1, cout, od[0], od[1], od[2]]);
@@ -566,52 +676,11 @@ mod tests {
                         let r = if relu { r.max(0.0) } else { r };
                         assert!(
                             (g - r).abs() <= 1e-4 * (1.0 + r.abs()),
-                            "case {n} relu {relu}: out[{i}] = {g}, expected {r}"
+                            "case {n} relu {relu} {isa:?}: out[{i}] = {g}, expected {r}"
                         );
                     }
                 }
             }
-        }
-    }
-
-    #[test]
-    fn portable_and_detected_kernels_agree() {
-        let (cin, cout, dims) = (3, 4, [6, 6, 6]);
-        let input = pseudo(cin * 216, 7);
-        let w = pseudo(cout * cin * 27, 8);
-        let conv = Conv3d::new(
-            &[1, cin, 6, 6, 6],
-            &[cout, cin, 3, 3, 3],
-            &w,
-            None,
-            &[],
-            &[1; 6],
-            false,
-        )
-        .unwrap();
-        let (np, ng) = conv.scratch();
-        let workers = Workers::new(1).unwrap();
-        let mut packed = vec![0.0; np];
-        let mut g1 = vec![0.0; ng];
-        let mut out = vec![0.0; cout * dims.iter().product::<usize>()];
-        conv.run(&input, &mut out, &mut packed, &mut g1, &workers);
-        let mut g2 = vec![0.0; ng];
-        let tile = Tile {
-            input: packed.as_ptr(),
-            weights: conv.weights.as_ptr(),
-            bias: conv.bias.as_ptr(),
-            grid: g2.as_mut_ptr(),
-            tap_off: conv.tap_off.as_ptr(),
-            taps: 27,
-            cin,
-            chan_stride: conv.chan_stride,
-            q_round: conv.q_round,
-        };
-        for t in 0..conv.q_round / 24 {
-            unsafe { portable_tile::<4, 3>(&tile, 0, t * 24) };
-        }
-        for (a, b) in g1.iter().zip(&g2) {
-            assert!((a - b).abs() < 1e-5, "{a} vs {b}");
         }
     }
 
