@@ -143,6 +143,41 @@ impl Workers {
     }
 }
 
+impl Workers {
+    /// Calls `f(i, chunk)` for every `chunk`-long piece of `data` (the last may be
+    /// shorter), spread over the team: a safe split of one buffer among tasks.
+    pub(crate) fn for_each_chunk(
+        &self,
+        data: &mut [f32],
+        chunk: usize,
+        f: &(dyn Fn(usize, &mut [f32]) + Sync),
+    ) {
+        let chunk = chunk.max(1);
+        let (len, base) = (data.len(), SharedPtr(data.as_mut_ptr()));
+        self.run(len.div_ceil(chunk), &|i| {
+            let start = i * chunk;
+            let n = chunk.min(len - start);
+            // SAFETY: task i alone touches data[start..start + n], within `data`, which
+            // is borrowed mutably until `run` returns, i.e. until every task has.
+            let piece = unsafe { std::slice::from_raw_parts_mut(base.at(start), n) };
+            f(i, piece);
+        });
+    }
+}
+
+/// A buffer's start, shared by tasks that each write their own part of it.
+struct SharedPtr(*mut f32);
+
+// SAFETY: see `for_each_chunk`: the tasks' parts are disjoint.
+unsafe impl Sync for SharedPtr {}
+
+impl SharedPtr {
+    /// A method, so that closures capture the whole (Sync) wrapper, not its pointer.
+    fn at(&self, offset: usize) -> *mut f32 {
+        self.0.wrapping_add(offset)
+    }
+}
+
 fn worker(shared: &Shared) {
     let mut seen = 0u64;
     loop {
@@ -197,6 +232,23 @@ mod tests {
                     });
                 }
                 assert!(hits.iter().all(|h| h.load(Ordering::Relaxed) == 3));
+            }
+        }
+    }
+
+    #[test]
+    fn chunks_cover_the_buffer_once() {
+        let w = Workers::new(2).unwrap();
+        for (len, chunk) in [(0, 3), (10, 3), (12, 4), (5, 100), (7, 0)] {
+            let mut v = vec![0.0f32; len];
+            w.for_each_chunk(&mut v, chunk, &|i, c| {
+                for x in c.iter_mut() {
+                    *x += 1.0 + i as f32;
+                }
+            });
+            let chunk = chunk.max(1);
+            for (k, x) in v.iter().enumerate() {
+                assert_eq!(*x, 1.0 + (k / chunk) as f32, "len {len} chunk {chunk}");
             }
         }
     }

@@ -266,7 +266,7 @@ impl Conv3d {
             "conv buffers do not match the plan"
         );
         let packed = &mut packed[..np];
-        self.pack(input, packed);
+        self.pack(input, packed, workers);
         let tile = Tile {
             input: packed.as_ptr(),
             weights: self.weights.as_ptr(),
@@ -293,17 +293,17 @@ impl Conv3d {
                 unsafe { kernel(&tile, blk, t * tile_len) };
             }
         });
-        self.unpack(grid, output);
+        self.unpack(grid, output, workers);
     }
 
-    /// Input into the zero-padded phase grids (zeroed first: the scratch is shared).
-    fn pack(&self, input: &[f32], packed: &mut [f32]) {
-        packed.fill(0.0);
+    /// Input into the zero-padded phase grids (zeroed first: the scratch is shared), one
+    /// channel per task.
+    fn pack(&self, input: &[f32], packed: &mut [f32], workers: &Workers) {
         let [d, h, w] = self.in_dims;
         let [_, gh, gw] = self.grid_dims;
         let s = self.stride;
-        for c in 0..self.cin {
-            let dst = &mut packed[c * self.chan_stride..(c + 1) * self.chan_stride];
+        workers.for_each_chunk(packed, self.chan_stride, &|c, dst| {
+            dst.fill(0.0);
             for z in 0..d {
                 let pz = z + self.pad_begin[0];
                 for y in 0..h {
@@ -322,29 +322,30 @@ impl Conv3d {
                     }
                 }
             }
-        }
+        });
     }
 
-    /// The valid grid positions into the dense output, Relu applied if fused.
-    fn unpack(&self, grid: &[f32], output: &mut [f32]) {
+    /// The valid grid positions into the dense output, Relu applied if fused; one output
+    /// channel per task.
+    fn unpack(&self, grid: &[f32], output: &mut [f32], workers: &Workers) {
         let [od, oh, ow] = self.out_dims;
         let [_, gh, gw] = self.grid_dims;
-        for c in 0..self.cout {
+        workers.for_each_chunk(output, od * oh * ow, &|c, dst| {
             let src = &grid[c * self.q_round..];
             for z in 0..od {
                 for y in 0..oh {
                     let row = &src[(z * gh + y) * gw..][..ow];
-                    let dst = &mut output[((c * od + z) * oh + y) * ow..][..ow];
+                    let out = &mut dst[(z * oh + y) * ow..][..ow];
                     if self.relu {
-                        for (d, &v) in dst.iter_mut().zip(row) {
+                        for (d, &v) in out.iter_mut().zip(row) {
                             *d = v.max(0.0);
                         }
                     } else {
-                        dst.copy_from_slice(row);
+                        out.copy_from_slice(row);
                     }
                 }
             }
-        }
+        });
     }
 }
 
