@@ -410,7 +410,7 @@ impl Isa {
                     3 => (avx2::tile::<3, 4>, 4),
                     _ => (avx2::tile::<4, 3>, 3),
                 };
-                (Kernel(k), ob, xb * LANES)
+                (Kernel(k), ob, xb * avx2::LANES)
             }
             #[cfg(target_arch = "x86_64")]
             Isa::Avx512 => {
@@ -467,97 +467,92 @@ unsafe fn portable_tile<const OB: usize, const XB: usize>(a: &Tile, blk: usize, 
     }
 }
 
+/// One SIMD tile kernel: the same loop as [`portable_tile`] over `$lanes`-wide vectors.
+/// The AVX2 and AVX-512 kernels differ only in their vector type and intrinsics.
 #[cfg(target_arch = "x86_64")]
-mod avx2 {
-    use super::{Tile, LANES};
-    use std::arch::x86_64::*;
+macro_rules! simd_tile {
+    ($module:ident, $doc:literal, $feature:literal, $lanes:expr, $vec:ty,
+     $zero:ident, $set1:ident, $load:ident, $fma:ident, $store:ident) => {
+        mod $module {
+            use super::Tile;
+            use std::arch::x86_64::*;
 
-    /// The tile kernel with AVX2 + FMA (chosen at load when the CPU has them).
-    ///
-    /// # Safety
-    /// As [`super::portable_tile`], and the CPU must support AVX2 and FMA.
-    #[target_feature(enable = "avx2,fma")]
-    #[allow(clippy::needless_range_loop)]
-    pub(super) unsafe fn tile<const OB: usize, const XB: usize>(a: &Tile, blk: usize, q0: usize) {
-        unsafe {
-            let mut acc = [[_mm256_setzero_ps(); XB]; OB];
-            for (o, acc_o) in acc.iter_mut().enumerate() {
-                let b = _mm256_set1_ps(*a.bias.add(blk * OB + o));
-                for v in acc_o.iter_mut() {
-                    *v = b;
-                }
-            }
-            let mut w = a.weights.add(blk * a.cin * a.taps * OB);
-            for ic in 0..a.cin {
-                let base = a.input.add(ic * a.chan_stride + q0);
-                for t in 0..a.taps {
-                    let src = base.add(*a.tap_off.add(t));
-                    let wt: [__m256; OB] = std::array::from_fn(|o| _mm256_set1_ps(*w.add(o)));
-                    for j in 0..XB {
-                        let v = _mm256_loadu_ps(src.add(j * LANES));
-                        for o in 0..OB {
-                            acc[o][j] = _mm256_fmadd_ps(wt[o], v, acc[o][j]);
+            pub(super) const LANES: usize = $lanes;
+
+            #[doc = $doc]
+            ///
+            /// # Safety
+            /// As [`super::portable_tile`] with `LANES`-wide vectors, and the CPU must
+            /// support the target features named in the attribute.
+            #[target_feature(enable = $feature)]
+            #[allow(clippy::needless_range_loop)]
+            pub(super) unsafe fn tile<const OB: usize, const XB: usize>(
+                a: &Tile,
+                blk: usize,
+                q0: usize,
+            ) {
+                unsafe {
+                    let mut acc: [[$vec; XB]; OB] = [[$zero(); XB]; OB];
+                    for (o, acc_o) in acc.iter_mut().enumerate() {
+                        let b = $set1(*a.bias.add(blk * OB + o));
+                        for v in acc_o.iter_mut() {
+                            *v = b;
                         }
                     }
-                    w = w.add(OB);
-                }
-            }
-            for (o, acc_o) in acc.iter().enumerate() {
-                let dst = a.grid.add((blk * OB + o) * a.q_round + q0);
-                for (j, v) in acc_o.iter().enumerate() {
-                    _mm256_storeu_ps(dst.add(j * LANES), *v);
+                    let mut w = a.weights.add(blk * a.cin * a.taps * OB);
+                    for ic in 0..a.cin {
+                        let base = a.input.add(ic * a.chan_stride + q0);
+                        for t in 0..a.taps {
+                            let src = base.add(*a.tap_off.add(t));
+                            let wt: [$vec; OB] = std::array::from_fn(|o| $set1(*w.add(o)));
+                            for j in 0..XB {
+                                let v = $load(src.add(j * LANES));
+                                for o in 0..OB {
+                                    acc[o][j] = $fma(wt[o], v, acc[o][j]);
+                                }
+                            }
+                            w = w.add(OB);
+                        }
+                    }
+                    for (o, acc_o) in acc.iter().enumerate() {
+                        let dst = a.grid.add((blk * OB + o) * a.q_round + q0);
+                        for (j, v) in acc_o.iter().enumerate() {
+                            $store(dst.add(j * LANES), *v);
+                        }
+                    }
                 }
             }
         }
-    }
+    };
 }
 
 #[cfg(target_arch = "x86_64")]
-mod avx512 {
-    use super::Tile;
-    use std::arch::x86_64::*;
+simd_tile!(
+    avx2,
+    "The tile kernel with AVX2 + FMA (8 lanes, 16 registers; chosen at load when the CPU has them).",
+    "avx2,fma",
+    8,
+    __m256,
+    _mm256_setzero_ps,
+    _mm256_set1_ps,
+    _mm256_loadu_ps,
+    _mm256_fmadd_ps,
+    _mm256_storeu_ps
+);
 
-    pub(super) const LANES: usize = 16;
-
-    /// The tile kernel with AVX-512 (16 lanes, 32 registers; chosen when the CPU has it).
-    ///
-    /// # Safety
-    /// As [`super::portable_tile`] with 16-lane vectors, and the CPU must support AVX-512F.
-    #[target_feature(enable = "avx512f")]
-    #[allow(clippy::needless_range_loop)]
-    pub(super) unsafe fn tile<const OB: usize, const XB: usize>(a: &Tile, blk: usize, q0: usize) {
-        unsafe {
-            let mut acc = [[_mm512_setzero_ps(); XB]; OB];
-            for (o, acc_o) in acc.iter_mut().enumerate() {
-                let b = _mm512_set1_ps(*a.bias.add(blk * OB + o));
-                for v in acc_o.iter_mut() {
-                    *v = b;
-                }
-            }
-            let mut w = a.weights.add(blk * a.cin * a.taps * OB);
-            for ic in 0..a.cin {
-                let base = a.input.add(ic * a.chan_stride + q0);
-                for t in 0..a.taps {
-                    let src = base.add(*a.tap_off.add(t));
-                    let wt: [__m512; OB] = std::array::from_fn(|o| _mm512_set1_ps(*w.add(o)));
-                    for j in 0..XB {
-                        let v = _mm512_loadu_ps(src.add(j * LANES));
-                        for o in 0..OB {
-                            acc[o][j] = _mm512_fmadd_ps(wt[o], v, acc[o][j]);
-                        }
-                    }
-                    w = w.add(OB);
-                }
-            }
-            for (o, acc_o) in acc.iter().enumerate() {
-                let dst = a.grid.add((blk * OB + o) * a.q_round + q0);
-                for (j, v) in acc_o.iter().enumerate() {
-                    _mm512_storeu_ps(dst.add(j * LANES), *v);
-                }
-            }
-        }
-    }
-}
+#[cfg(target_arch = "x86_64")]
+simd_tile!(
+    avx512,
+    "The tile kernel with AVX-512F (16 lanes, 32 registers; chosen at load when the CPU has it).",
+    "avx512f",
+    16,
+    __m512,
+    _mm512_setzero_ps,
+    _mm512_set1_ps,
+    _mm512_loadu_ps,
+    _mm512_fmadd_ps,
+    _mm512_storeu_ps
+);
 
 #[cfg(test)]
 mod tests {
