@@ -308,6 +308,28 @@ fn tract_two_threads_matches_one() {
     }
 }
 
+/// Every output of every golden sample from one backend (`a`, run by `who`) within 1e-4
+/// of tract's (`t`): volume values as they are, the pose in metres (`pose_scale` m a unit).
+fn assert_agree_with_tract(
+    tag: &str,
+    who: &str,
+    pose_scale: f32,
+    a: &[Vec<Vec<f32>>],
+    t: &[Vec<Vec<f32>>],
+) {
+    for (k, (xs, ts)) in a.iter().zip(t).enumerate() {
+        for (i, (x, y)) in xs.iter().zip(ts).enumerate() {
+            let scale = if i == POSE_OUTPUT { pose_scale } else { 1.0 };
+            let d = max_abs_diff(x, y.iter().copied()) * scale;
+            println!("golden-{tag}/sample{k} output {i}: {who} vs tract {d:.2e}");
+            assert!(
+                d <= 1e-4,
+                "golden-{tag}/sample{k} output {i}: {who} and tract differ by {d:e}"
+            );
+        }
+    }
+}
+
 #[test]
 fn native_matches_pytorch_and_tract() {
     for tag in golden_tags() {
@@ -318,21 +340,8 @@ fn native_matches_pytorch_and_tract() {
             let mut native = load(b, BackendKind::Native, threads);
             assert_eq!(native.backend(), BackendKind::Native);
             let n = check_against_golden(native.as_mut(), &tag);
-            for (k, (ns, ts)) in n.iter().zip(&t).enumerate() {
-                for (i, (x, y)) in ns.iter().zip(ts).enumerate() {
-                    let scale = if i == POSE_OUTPUT {
-                        native.info().pose_scale_m()
-                    } else {
-                        1.0
-                    };
-                    let d = max_abs_diff(x, y.iter().copied()) * scale;
-                    println!("golden-{tag}/sample{k} output {i}: native ({threads} threads) vs tract {d:.2e}");
-                    assert!(
-                        d <= 1e-4,
-                        "golden-{tag}/sample{k} output {i}: native ({threads} threads) and tract differ by {d:e}"
-                    );
-                }
-            }
+            let who = format!("native ({threads} threads)");
+            assert_agree_with_tract(&tag, &who, native.info().pose_scale_m(), &n, &t);
         }
     }
 }
@@ -460,21 +469,7 @@ fn ort_matches_pytorch_and_tract() {
         check_runs_are_independent(ort.as_mut(), &tag);
         let o = check_against_golden(ort.as_mut(), &tag);
         let t = check_against_golden(tract.as_mut(), &tag);
-        for (k, (os, ts)) in o.iter().zip(&t).enumerate() {
-            for (i, (x, y)) in os.iter().zip(ts).enumerate() {
-                let scale = if i == POSE_OUTPUT {
-                    ort.info().pose_scale_m()
-                } else {
-                    1.0
-                };
-                let d = max_abs_diff(x, y.iter().copied()) * scale;
-                println!("golden-{tag}/sample{k} output {i}: ort vs tract {d:.2e}");
-                assert!(
-                    d <= 1e-4,
-                    "golden-{tag}/sample{k} output {i}: ort and tract differ by {d:e}"
-                );
-            }
-        }
+        assert_agree_with_tract(&tag, "ort", ort.info().pose_scale_m(), &o, &t);
     }
 }
 
