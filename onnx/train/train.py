@@ -39,7 +39,8 @@ def parse(argv=None):
     ap.add_argument("--data", nargs="+", help="training data set folder(s)")
     ap.add_argument("--val", nargs="+", help="validation data set folder(s)")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--init", help="encoder-stage checkpoint to initialise the encoder from")
+    ap.add_argument("--init", help="encoder-stage checkpoint to initialise the encoder from (after --init-all, "
+                    "so the two together give a trained decoder a newer encoder)")
     ap.add_argument("--init-all", help="checkpoint (e.g. a trained x1) to initialise every layer whose name "
                     "and shape match from: encoder, bottleneck and the decoder up to 16^3 are shared by x1/x2/x4")
     ap.add_argument("--resume", action="store_true", help="continue from --out/last.pt")
@@ -165,11 +166,12 @@ def main(argv=None):
         net.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optimizer"])
         step, epoch, pos, elapsed, best = ck["step"], ck["epoch"], ck["pos"], ck["elapsed"], ck["best"]
-    elif getattr(a, "init_all", None):
-        hit, total = load_matching(net, a.init_all)
-        print(f"initialised {hit} of {total} tensors from {a.init_all}", flush=True)
-    elif a.init:
-        load_encoder(net, a.init)
+    else:  # --init-all first, then --init: a trained full model with a newer encoder
+        if getattr(a, "init_all", None):
+            hit, total = load_matching(net, a.init_all)
+            print(f"initialised {hit} of {total} tensors from {a.init_all}", flush=True)
+        if a.init:
+            load_encoder(net, a.init)
 
     def state():
         return {"model": net.state_dict(), "optimizer": opt.state_dict(), "args": vars(a), "step": step,
