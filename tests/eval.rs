@@ -139,10 +139,12 @@ fn num(v: &Value, key: &str) -> f64 {
 /// the two sides is the shard's 8-bit storage of the input PVH: evaluate.py reads the
 /// PVH rounded to 1/255, the engine uses it in f32 (it rounds to exactly the stored
 /// bytes). On these 40 frames that moves the mean MPJPE by 0.06 (x1) and 0.07 mm (x2) and
-/// single frames by up to 1.7 mm; onnxruntime on the engine's f32 PVH agrees with the
-/// engine within 0.005 mm a frame. Over 2000 frames the means agree far closer.
+/// single frames by up to 1.7 mm with the round-1 models, 2.1 mm with round 2's (the
+/// networks' sensitivity to a 1/255 input step changes with training); onnxruntime on the
+/// engine's f32 PVH agreed with the engine within 0.005 mm a frame. Over 2000 frames the
+/// means agree far closer. A wrong box, joint order or backend moves frames by tens of mm.
 const TOL_MM: f64 = 0.15;
-const TOL_FRAME_MM: f64 = 2.0;
+const TOL_FRAME_MM: f64 = 3.0;
 const TOL_PCK: f64 = 0.005;
 const TOL_MSE_REL: f64 = 1e-3;
 const TOL_IOU: f64 = 1e-3;
