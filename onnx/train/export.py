@@ -45,9 +45,14 @@ def git_commit():
         return "unknown"
 
 
-def metadata(profile, scale, edge_m, training_data, stage):
+TTA_NOTE = ("rot180z: pose = mean of the encoder on the PVH and on the PVH turned 180 degrees about z "
+            "(that pose turned back); the decoder reads the mean")
+
+
+def metadata(profile, scale, edge_m, training_data, stage, tta=False):
     out_res = 32 * scale
     return {
+        **({"pvhpose.tta": TTA_NOTE} if tta else {}),
         "pvhpose.format_version": FORMAT_VERSION,
         "pvhpose.profile": profile,
         "pvhpose.stage": stage,
@@ -130,7 +135,7 @@ def write_golden(folder, inputs, outs):
 def load_checkpoint(path):
     ck = torch.load(path, map_location="cpu", weights_only=False)
     a = ck["args"]
-    net = M.build(a["profile"], a["scale"], a["norm"] == "bn")
+    net = M.from_args(a)
     net.load_state_dict(ck["model"])
     return net, ck
 
@@ -147,6 +152,8 @@ def main(argv=None):
     ap.add_argument("--samples", type=int, default=4, help="verification samples")
     ap.add_argument("--golden", help="folder for golden pairs (default: golden/ next to --ckpt)")
     ap.add_argument("--golden-count", type=int, default=2)
+    ap.add_argument("--tta", action="store_true", help="rt: export with the 180-degree test-time augmentation "
+                    "of the pose (two encoder passes, see model.RtAE)")
     a = ap.parse_args(argv)
     torch.set_num_threads(2)
     if a.ckpt:
@@ -165,8 +172,12 @@ def main(argv=None):
         edge_m, training = 2.2, []
     else:
         ap.error("give --ckpt or --untrained")
+    if a.tta:
+        if profile != "rt":
+            ap.error("--tta is for the rt profile")
+        net.tta = True
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage), weights=not a.no_weights)
+    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage, a.tta), weights=not a.no_weights)
     print(f"wrote {a.out} ({os.path.getsize(a.out) / 2 ** 20:.1f} MB)")
     if a.no_weights:
         return

@@ -60,11 +60,49 @@ def up_block(cin, cout, bn=True, act=True):
 RT_C32 = {1: 8, 2: 6, 4: 4}
 
 
+class ResBlock(nn.Module):
+    """Two 3^3 convs with an identity shortcut; the second BatchNorm starts at zero, so a block
+    added to a trained encoder leaves its function unchanged until training moves it."""
+
+    def __init__(self, c, bn=True):
+        super().__init__()
+        self.body = nn.Sequential(*conv_block(c, c, 1, bn), nn.Conv3d(c, c, 3, 1, 1, bias=not bn),
+                                  *([nn.BatchNorm3d(c)] if bn else []))
+        last = self.body[-1]
+        nn.init.zeros_(last.weight)
+        nn.init.zeros_(last.bias)
+
+    def forward(self, x):
+        return F.relu(x + self.body(x))
+
+
+def reversal(n):
+    """The (n, n) anti-identity: `F.linear(x, reversal(n))` reverses x's last axis."""
+    return torch.flip(torch.eye(n), [0])
+
+
+def rot180_z(x, rev, zero):
+    """A `[z][y][x]` volume batch turned 180 degrees about z (x and y reversed), as two Gemms with
+    the anti-identity `rev` (and bias `zero`) and Transposes: ops every backend runs (torch.flip
+    exports as Slice with negative steps, which the native backend does not)."""
+    b, c, n = x.shape[0], x.shape[1], x.shape[-1]
+    y = F.linear(x.reshape(-1, n), rev, zero).reshape(b, c, n, n, n).transpose(3, 4)
+    return F.linear(y.reshape(-1, n), rev, zero).reshape(b, c, n, n, n).transpose(3, 4)
+
+
 class RtAE(nn.Module):
-    def __init__(self, scale, bn=True):
+    def __init__(self, scale, bn=True, enc_res=0, tta=False, c32=None):
         super().__init__()
         self.scale = scale
-        c32 = RT_C32[scale]
+        self.enc_res = enc_res
+        self.c32 = c32 = c32 or RT_C32[scale]
+        # Test-time augmentation: the pose is the mean of the encoder on the PVH and on the PVH
+        # turned 180 degrees about z (its pose turned back); the decoder reads that mean.
+        self.tta = tta
+        self.register_buffer("rot180_sign", torch.tensor([-1.0, -1.0, 1.0]).repeat(POSE_DIM // 3),
+                             persistent=False)
+        self.register_buffer("rev32", reversal(32), persistent=False)
+        self.register_buffer("zero32", torch.zeros(32), persistent=False)
         self.encoder = nn.ModuleDict({
             "c32": conv_block(1, 8, 1, bn),         # 8 @ 32^3
             "c16a": conv_block(8, 16, 2, bn),       # 16 @ 16^3
@@ -74,6 +112,10 @@ class RtAE(nn.Module):
             "c4a": conv_block(32, 64, 2, bn),       # 64 @ 4^3
             "c4b": conv_block(64, 64, 1, bn),       # 64 @ 4^3
         })
+        # Optional extra encoder depth where it is cheap: one residual block at 8^3 (after the
+        # skip is taken, 28 M multiply-adds) and the rest at 4^3 (14 M each).
+        self.res8 = nn.Sequential(*[ResBlock(32, bn) for _ in range(min(enc_res, 1))])
+        self.res4 = nn.Sequential(*[ResBlock(64, bn) for _ in range(max(enc_res - 1, 0))])
         self.pose = nn.Sequential(nn.Flatten(), nn.Linear(64 * 64, 512), nn.ReLU(inplace=True),
                                   nn.Linear(512, POSE_DIM))
         self.unpose = nn.Sequential(nn.Linear(POSE_DIM, 32 * 64), nn.ReLU(inplace=True))
@@ -97,14 +139,20 @@ class RtAE(nn.Module):
         skip16 = x
         x = e["c8b"](e["c8a"](x))
         skip8 = x
-        x = e["c4b"](e["c4a"](x))
+        x = self.res4(e["c4b"](e["c4a"](self.res8(x))))
         return self.pose(x), skip8, skip16
 
+    def mean_pose(self, x, pose):
+        if not self.tta:
+            return pose
+        return (pose + self.features(rot180_z(x, self.rev32, self.zero32))[0] * self.rot180_sign) * 0.5
+
     def encode(self, x):
-        return self.features(x)[0]
+        return self.mean_pose(x, self.features(x)[0])
 
     def forward(self, x):
         pose, skip8, skip16 = self.features(x)
+        pose = self.mean_pose(x, pose)
         y = self.unpose(pose).reshape(-1, 32, 4, 4, 4)
         y = self.d8((self.up8(y) + skip8) * 0.5)
         y = self.d16((self.up16(y) + skip16) * 0.5)
@@ -186,12 +234,17 @@ class PaperAE(nn.Module):
         return pose, torch.sigmoid(y)
 
 
-def build(profile, scale, bn=True):
+def build(profile, scale, bn=True, enc_res=0, c32=None):
     if profile == "rt":
-        return RtAE(scale, bn)
+        return RtAE(scale, bn, enc_res, c32=c32)
     if profile == "paper":
         return PaperAE(scale)
     raise ValueError(f"unknown profile {profile!r}")
+
+
+def from_args(a):
+    """The network a train.py argument dict describes (older runs have no `enc_res`, `c32`)."""
+    return build(a["profile"], a["scale"], a["norm"] == "bn", a.get("enc_res", 0), a.get("c32"))
 
 
 def input_scale(profile, scale):

@@ -105,6 +105,37 @@ class TrainTest(unittest.TestCase):
             self.assertAlmostEqual(on_body(data.rot90_volume(vol, k), data.rotate_z(j, k * np.pi / 2)),
                                    on_body(vol, j), places=5)
 
+    def test_residual_blocks_start_as_identity(self):
+        import model as M
+        torch.manual_seed(1)
+        plain, deeper = M.build("rt", 1), M.build("rt", 1, enc_res=2)
+        path = os.path.join(self.tmp.name, "plain.pt")
+        torch.save({"model": plain.state_dict()}, path)
+        train.load_encoder(deeper, path)
+        plain.eval(), deeper.eval()
+        x = torch.rand(2, 1, 32, 32, 32)
+        with torch.no_grad():
+            torch.testing.assert_close(deeper.encode(x), plain.encode(x), rtol=0, atol=1e-6)
+        self.assertEqual(len(deeper.res8) + len(deeper.res4), 2)
+
+    def test_ema_averages_and_resumes(self):
+        import model as M
+        torch.manual_seed(2)
+        a, b = M.build("rt", 1), M.build("rt", 1)
+        w_a, w_b = a.pose[1].weight.clone(), b.pose[1].weight.clone()
+        train.update_ema(a, b, 0.25)
+        torch.testing.assert_close(a.pose[1].weight, 0.25 * w_a + 0.75 * w_b)
+        out = os.path.join(self.tmp.name, "ema")
+        self.run_train(out, "--stage", "encoder", "--enc-res", "2", "--ema", "0.9", "--steps", "6")
+        losses = self.run_train(out, "--resume", "--steps", "10")
+        self.assertEqual(len(losses), 10)
+        ck = torch.load(os.path.join(out, "last.pt"), map_location="cpu", weights_only=False)
+        key = "pose.1.weight"
+        self.assertFalse(torch.equal(ck["model"][key], ck["raw_model"][key]))  # averaged != raw
+        net = M.from_args(ck["args"])
+        net.load_state_dict(ck["model"])
+        self.assertEqual(net.enc_res, 2)
+
     def test_train_resume_export(self):
         t = self.tmp.name
         enc = self.run_train(os.path.join(t, "enc"), "--stage", "encoder", "--steps", "15")

@@ -14,6 +14,7 @@ normalised by half the box edge (data.py). Writes to --out: `last.pt` (every --c
 on exit), `best.pt` (lowest validation MPJPE), `log.csv` (step, time, losses, validation).
 """
 import argparse
+import copy
 import csv
 import json
 import os
@@ -35,6 +36,9 @@ def parse(argv=None):
     ap.add_argument("--profile", default="rt", choices=["rt", "paper"])
     ap.add_argument("--scale", type=int, default=1, choices=[1, 2, 4])
     ap.add_argument("--stage", default="full", choices=["encoder", "full"])
+    ap.add_argument("--enc-res", type=int, default=0, help="rt: residual blocks added to the encoder (1 at 8^3, "
+                    "the rest at 4^3; identity at start, so --init from a plain encoder keeps its function)")
+    ap.add_argument("--c32", type=int, help="rt: decoder channels at 32^3 (default 8 / 6 / 4 for x1 / x2 / x4)")
     ap.add_argument("--norm", default="bn", choices=["bn", "none"], help="rt: BatchNorm (folded at export) or none")
     ap.add_argument("--data", nargs="+", help="training data set folder(s)")
     ap.add_argument("--val", nargs="+", help="validation data set folder(s)")
@@ -53,6 +57,8 @@ def parse(argv=None):
     ap.add_argument("--cosine-steps", type=int, help="cosine learning-rate decay to --lr-floor x lr over this many "
                     "steps (then constant); default: constant learning rate")
     ap.add_argument("--lr-floor", type=float, default=0.05, help="final fraction of the learning rate")
+    ap.add_argument("--ema", type=float, default=0.0, help="exponential moving average of the weights with this "
+                    "decay per step (e.g. 0.999); validation, best.pt and export use the average (0: off)")
     ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
     ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
     ap.add_argument("--val-samples", type=int, default=256)
@@ -107,6 +113,18 @@ def validate(net, ds, stage, batch):
     return mpjpe, float(np.mean(vmse)) if vmse else float("nan")
 
 
+def update_ema(ema, net, decay):
+    """ema <- decay * ema + (1 - decay) * net, for the weights and BatchNorm's running statistics."""
+    with torch.no_grad():
+        for e, p in zip(ema.parameters(), net.parameters()):
+            e.mul_(decay).add_(p, alpha=1 - decay)
+        for e, b in zip(ema.buffers(), net.buffers()):
+            if e.dtype.is_floating_point:
+                e.mul_(decay).add_(b, alpha=1 - decay)
+            else:
+                e.copy_(b)
+
+
 def save(path, state):
     tmp = path + ".tmp"
     torch.save(state, tmp)
@@ -117,8 +135,10 @@ def load_encoder(net, path):
     """Copy the encoder and pose layers of an encoder-stage checkpoint into `net`."""
     src = torch.load(path, map_location="cpu", weights_only=False)["model"]
     own = net.state_dict()
-    keys = [k for k in own if k.startswith(("encoder.", "pose."))]
-    missing = [k for k in keys if k not in src or src[k].shape != own[k].shape]
+    keys = [k for k in own if k.startswith(("encoder.", "pose.", "res8.", "res4."))]
+    # Residual blocks this net adds to a plain encoder keep their identity initialisation.
+    missing = [k for k in keys if (k not in src or src[k].shape != own[k].shape) and not k.startswith("res")]
+    keys = [k for k in keys if k in src and src[k].shape == own[k].shape]
     if missing:
         raise ValueError(f"{path}: no matching {missing[:3]}... for this model's encoder")
     net.load_state_dict({**own, **{k: src[k] for k in keys}})
@@ -157,13 +177,14 @@ def main(argv=None):
     val = data.SynthSet(a.val, out_res, n_in, limit=a.val_samples)
     if len(train) < a.batch or len(val) < a.batch:
         raise SystemExit(f"need at least --batch {a.batch} training and validation samples")
-    net = M.build(a.profile, a.scale, a.norm == "bn")
+    net = M.from_args(vars(a))
     params = (list(net.encoder.parameters()) + list(net.pose.parameters())
+              + [q for n in ("res8", "res4") if hasattr(net, n) for q in getattr(net, n).parameters()]
               if a.stage == "encoder" else list(net.parameters()))
     opt = optimizer(params, a)
     step, epoch, pos, elapsed, best = 0, 0, 0, 0.0, float("inf")
     if ck:
-        net.load_state_dict(ck["model"])
+        net.load_state_dict(ck.get("raw_model", ck["model"]))
         opt.load_state_dict(ck["optimizer"])
         step, epoch, pos, elapsed, best = ck["step"], ck["epoch"], ck["pos"], ck["elapsed"], ck["best"]
     else:  # --init-all first, then --init: a trained full model with a newer encoder
@@ -172,9 +193,16 @@ def main(argv=None):
             print(f"initialised {hit} of {total} tensors from {a.init_all}", flush=True)
         if a.init:
             load_encoder(net, a.init)
+    ema = None
+    if getattr(a, "ema", 0.0) > 0:  # the averaged weights start from the loaded ones
+        ema = copy.deepcopy(net)
+        if ck:
+            ema.load_state_dict(ck["model"])
+        ema.eval()
 
     def state():
-        return {"model": net.state_dict(), "optimizer": opt.state_dict(), "args": vars(a), "step": step,
+        raw = {"raw_model": net.state_dict()} if ema is not None else {}
+        return {"model": (ema or net).state_dict(), **raw, "optimizer": opt.state_dict(), "args": vars(a), "step": step,
                 "epoch": epoch, "pos": pos, "elapsed": elapsed + time.time() - t0, "best": best,
                 "edge_m": train.edge_m, "training_data": train.provenance()}
 
@@ -214,6 +242,8 @@ def main(argv=None):
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
+            if ema is not None:
+                update_ema(ema, net, a.ema)
             step += 1
             for k, value in (("loss", loss), ("pose_mse", lp), ("vol_mse", lv)):
                 run[k].append(value.item())
@@ -221,7 +251,9 @@ def main(argv=None):
             done = (now - t0 > a.minutes * 60) or (a.steps is not None and step >= a.steps) or bool(stop)
             row = None
             if done or now - t_val > a.val_minutes * 60:
-                mpjpe, vmse = validate(net, val, a.stage, a.batch)
+                mpjpe, vmse = validate(ema or net, val, a.stage, a.batch)
+                if ema is not None:
+                    ema.eval()
                 row = {"val_mpjpe_mm": f"{mpjpe:.2f}", "val_vol_mse": f"{vmse:.6f}"}
                 t_val = now
                 if mpjpe < best:
