@@ -81,7 +81,7 @@ def cmd_predict(a):
     import model as M
     ck = torch.load(a.ckpt, map_location="cpu", weights_only=False)
     args = ck["args"]
-    net = M.build(args["profile"], args["scale"], args["norm"] == "bn")
+    net = M.from_args(args)
     net.load_state_dict(ck["model"])
     net.eval()
     torch.set_num_threads(a.threads)
