@@ -118,6 +118,37 @@ class TrainTest(unittest.TestCase):
             torch.testing.assert_close(deeper.encode(x), plain.encode(x), rtol=0, atol=1e-6)
         self.assertEqual(len(deeper.res8) + len(deeper.res4), 2)
 
+    def test_prune_drops_a_dead_channel_exactly(self):
+        import model as M
+        import prune
+        torch.manual_seed(3)
+        net = M.build("rt", 4).eval()
+        k = 1  # silence channel k at 32^3: its up-sampling group and d32's output k give zeros
+        with torch.no_grad():
+            for bn, idx in ((net.up32[1], slice(8 * k, 8 * k + 8)), (net.d32[1], slice(k, k + 1))):
+                bn.weight[idx] = 0
+                bn.bias[idx] = 0
+        small = prune.drop_channel(net, k).eval()
+        self.assertEqual((small.c32, small.up32[0].out_channels, small.head[0][0].in_channels), (3, 24, 3))
+        x = torch.rand(1, 1, 32, 32, 32)
+        with torch.no_grad():
+            for a, b in zip(small(x), net(x)):
+                torch.testing.assert_close(a, b, rtol=0, atol=1e-6)
+
+    def test_tta_pose_is_the_mean_over_the_turned_pvh(self):
+        import model as M
+        torch.manual_seed(4)
+        net = M.build("rt", 1).eval()
+        x = torch.rand(1, 1, 32, 32, 32)
+        with torch.no_grad():
+            p0 = net.encode(x)
+            p1 = net.encode(torch.flip(x, [3, 4])).reshape(-1, 3) * torch.tensor([-1.0, -1.0, 1.0])
+            net.tta = True
+            torch.testing.assert_close(net.encode(x), (p0 + p1.reshape(1, -1)) / 2, rtol=0, atol=1e-6)
+            # the turned PVH's pose, turned back, is the same mean
+            torch.testing.assert_close(net.encode(torch.flip(x, [3, 4])).reshape(-1, 3) * torch.tensor(
+                [-1.0, -1.0, 1.0]), net.encode(x).reshape(-1, 3), rtol=0, atol=1e-6)
+
     def test_ema_averages_and_resumes(self):
         import model as M
         torch.manual_seed(2)
