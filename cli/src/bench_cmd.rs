@@ -101,13 +101,13 @@ enum MatteFormat {
 }
 
 /// Multiply-adds of one autoencoder run, counted by `onnx/train/macs.py` over the shipped
-/// graphs (Conv and Gemm; onnx/README.md gives 0.374 G, 0.413 G, 0.438 G); the model files
+/// graphs (Conv and Gemm; onnx/README.md gives 0.460 G, 0.498 G, 0.489 G, two encoder passes each); the model files
 /// do not carry the count. The LSTM (about 1.2 M) is not included.
 fn autoencoder_macs(scale: usize) -> Option<u64> {
     match scale {
-        1 => Some(373_885_952),
-        2 => Some(412_814_336),
-        4 => Some(437_586_944),
+        1 => Some(459_515_904),
+        2 => Some(498_444_288),
+        4 => Some(488_712_192),
         _ => None,
     }
 }
@@ -582,8 +582,8 @@ fn markdown(r: &Report, a: &BenchArgs) -> String {
     ));
     s.push_str(&format!("Peak memory: {}.\n", r.peak_note));
     s.push_str(
-        "GMAC/s: the autoencoder's multiply-adds (onnx/train/macs.py: x1 0.374 G, x2 0.413 G, \
-         x4 0.438 G) per second of its stage.\n",
+        "GMAC/s: the autoencoder's multiply-adds (onnx/train/macs.py: x1 0.460 G, x2 0.498 G, \
+         x4 0.489 G) per second of its stage.\n",
     );
     if let Some(n) = &r.ort_note {
         s.push_str(&format!("\nonnxruntime not run: {n}\n"));
