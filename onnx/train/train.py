@@ -131,14 +131,18 @@ def save(path, state):
     os.replace(tmp, path)
 
 
+# The sub-modules the encoder stage trains and an encoder checkpoint initialises (rt and paper).
+ENCODER_PARTS = ("encoder", "pose", "res8", "res4")
+
+
 def load_encoder(net, path):
     """Copy the encoder and pose layers of an encoder-stage checkpoint into `net`."""
     src = torch.load(path, map_location="cpu", weights_only=False)["model"]
     own = net.state_dict()
-    keys = [k for k in own if k.startswith(("encoder.", "pose.", "res8.", "res4."))]
+    mine = [k for k in own if k.split(".")[0] in ENCODER_PARTS]
+    keys = [k for k in mine if k in src and src[k].shape == own[k].shape]
     # Residual blocks this net adds to a plain encoder keep their identity initialisation.
-    missing = [k for k in keys if (k not in src or src[k].shape != own[k].shape) and not k.startswith("res")]
-    keys = [k for k in keys if k in src and src[k].shape == own[k].shape]
+    missing = [k for k in mine if k not in keys and not k.startswith("res")]
     if missing:
         raise ValueError(f"{path}: no matching {missing[:3]}... for this model's encoder")
     net.load_state_dict({**own, **{k: src[k] for k in keys}})
@@ -178,8 +182,7 @@ def main(argv=None):
     if len(train) < a.batch or len(val) < a.batch:
         raise SystemExit(f"need at least --batch {a.batch} training and validation samples")
     net = M.from_args(vars(a))
-    params = (list(net.encoder.parameters()) + list(net.pose.parameters())
-              + [q for n in ("res8", "res4") if hasattr(net, n) for q in getattr(net, n).parameters()]
+    params = ([q for n in ENCODER_PARTS if hasattr(net, n) for q in getattr(net, n).parameters()]
               if a.stage == "encoder" else list(net.parameters()))
     opt = optimizer(params, a)
     step, epoch, pos, elapsed, best = 0, 0, 0, 0.0, float("inf")
