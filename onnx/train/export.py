@@ -176,8 +176,9 @@ def main(argv=None):
         if profile != "rt":
             ap.error("--tta is for the rt profile")
         net.tta = True
+    tta = bool(getattr(net, "tta", False))  # also a checkpoint trained with train.py --tta
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage, a.tta), weights=not a.no_weights)
+    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage, tta), weights=not a.no_weights)
     print(f"wrote {a.out} ({os.path.getsize(a.out) / 2 ** 20:.1f} MB)")
     if a.no_weights:
         return

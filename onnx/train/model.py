@@ -234,17 +234,19 @@ class PaperAE(nn.Module):
         return pose, torch.sigmoid(y)
 
 
-def build(profile, scale, bn=True, enc_res=0, c32=None):
+def build(profile, scale, bn=True, enc_res=0, c32=None, tta=False):
     if profile == "rt":
-        return RtAE(scale, bn, enc_res, c32=c32)
+        return RtAE(scale, bn, enc_res, tta, c32=c32)
     if profile == "paper":
         return PaperAE(scale)
     raise ValueError(f"unknown profile {profile!r}")
 
 
 def from_args(a):
-    """The network a train.py argument dict describes (older runs have no `enc_res`, `c32`)."""
-    return build(a["profile"], a["scale"], a["norm"] == "bn", a.get("enc_res", 0), a.get("c32"))
+    """The network a train.py argument dict describes (older runs have no `enc_res`, `c32`, `tta`)."""
+    if a.get("tta") and a["profile"] != "rt":
+        raise ValueError("--tta is for the rt profile")
+    return build(a["profile"], a["scale"], a["norm"] == "bn", a.get("enc_res", 0), a.get("c32"), bool(a.get("tta")))
 
 
 def input_scale(profile, scale):

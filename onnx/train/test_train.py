@@ -149,6 +149,30 @@ class TrainTest(unittest.TestCase):
             torch.testing.assert_close(net.encode(torch.flip(x, [3, 4])).reshape(-1, 3) * torch.tensor(
                 [-1.0, -1.0, 1.0]), net.encode(x).reshape(-1, 3), rtol=0, atol=1e-6)
 
+    def test_tta_training_is_kept_by_checkpoint_and_export(self):
+        import model as M
+        out = os.path.join(self.tmp.name, "tta")
+        self.run_train(out, "--scale", "1", "--tta", "--steps", "2")
+        ck = torch.load(os.path.join(out, "last.pt"), map_location="cpu", weights_only=False)
+        net = M.from_args(ck["args"])
+        net.load_state_dict(ck["model"])
+        self.assertTrue(net.tta)
+        path = os.path.join(self.tmp.name, "tta.onnx")
+        export.main(["--ckpt", os.path.join(out, "last.pt"), "--out", path])  # no --tta: the checkpoint's
+        sess = export.session(path)
+        self.assertIn("pvhpose.tta", sess.get_modelmeta().custom_metadata_map)
+        x = torch.rand(1, 1, 32, 32, 32)
+        net.eval()
+        with torch.no_grad():
+            want = net.encode(x).numpy()
+            net.tta = False
+            one = net.encode(x).numpy()
+        got = sess.run(None, {"pvh": x.numpy()})[0]
+        np.testing.assert_allclose(got, want, atol=1e-5)
+        self.assertGreater(np.abs(got - one).max(), 1e-4)  # the graph averages; one pass differs
+        with self.assertRaises(ValueError):
+            M.from_args({**ck["args"], "profile": "paper"})
+
     def test_ema_averages_and_resumes(self):
         import model as M
         torch.manual_seed(2)

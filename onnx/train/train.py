@@ -59,6 +59,9 @@ def parse(argv=None):
     ap.add_argument("--lr-floor", type=float, default=0.05, help="final fraction of the learning rate")
     ap.add_argument("--ema", type=float, default=0.0, help="exponential moving average of the weights with this "
                     "decay per step (e.g. 0.999); validation, best.pt and export use the average (0: off)")
+    ap.add_argument("--tta", action="store_true", help="rt: train the shipped function, the pose averaged over "
+                    "the PVH and the PVH turned 180 degrees (export.py --tta), so that the two passes learn to "
+                    "err apart; validation then measures the averaged pose")
     ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
     ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
     ap.add_argument("--val-samples", type=int, default=256)
