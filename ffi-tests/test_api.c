@@ -64,7 +64,7 @@ int main(int argc, char **argv) {
     double bound, err_sum = 0.0;
     pvh_rig *rig = NULL;
     pvh_engine *engine = NULL;
-    pvh_engine_options opts;
+    pvh_engine_options *opts = NULL;
     unsigned char **mattes;
     pvh_matte *views;
     size_t people = 0, count = 0;
@@ -95,9 +95,13 @@ int main(int argc, char **argv) {
     expect_status(pvh_rig_camera_count(rig, &count), PVH_STATUS_OK, "camera count");
     CHECK((int)count == cams, "rig has %zu cameras, frames.txt says %d", count, cams);
 
-    expect_status(pvh_engine_options_default(&opts), PVH_STATUS_OK, "defaults");
-    CHECK(opts.scale == 2 && opts.smoothing, "default options");
-    expect_status(pvh_engine_new(rig, &opts, &engine), PVH_STATUS_OK, "engine");
+    /* The defaults (NULL options) and a settings handle holding them make the same engine. */
+    expect_status(pvh_engine_options_new(&opts), PVH_STATUS_OK, "defaults");
+    if (!opts) return 1;
+    expect_status(pvh_engine_new(rig, NULL, &engine), PVH_STATUS_OK, "engine with NULL options");
+    pvh_engine_free(engine);
+    engine = NULL;
+    expect_status(pvh_engine_new(rig, opts, &engine), PVH_STATUS_OK, "engine");
     if (!engine) return 1;
 
     mattes = (unsigned char **)calloc((size_t)cams, sizeof *mattes);
@@ -225,22 +229,29 @@ int main(int argc, char **argv) {
     /* Options and models that do not fit. */
     {
         pvh_engine *bad = NULL;
-        pvh_engine_options o = opts;
-        o.scale = 3;
-        expect_status(pvh_engine_new(rig, &o, &bad), PVH_STATUS_INVALID_ARGUMENT, "scale 3");
+        pvh_engine_options *o = NULL;
+        expect_status(pvh_engine_options_new(&o), PVH_STATUS_OK, "options");
+        expect_status(pvh_engine_options_set_scale(o, 3), PVH_STATUS_OK, "set scale 3");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "scale 3");
         CHECK(bad == NULL, "no engine on failure");
-        o = opts;
-        memcpy(&o.backend, &(uint32_t){9}, sizeof(uint32_t));
-        expect_status(pvh_engine_new(rig, &o, &bad), PVH_STATUS_INVALID_ARGUMENT, "unknown backend");
-        o = opts;
+        expect_status(pvh_engine_options_set_scale(o, 2), PVH_STATUS_OK, "set scale 2");
+        expect_status(pvh_engine_options_set_backend(o, 9), PVH_STATUS_INVALID_ARGUMENT, "unknown backend");
+        expect_status(pvh_engine_options_set_max_people(o, 0), PVH_STATUS_OK, "set max people 0");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "max people 0");
+        expect_status(pvh_engine_options_set_max_people(o, 4), PVH_STATUS_OK, "set max people 4");
         snprintf(path, sizeof path, "%s/bad-model", argv[1]);
-        o.model_dir = path;
-        o.smoothing = false;
-        expect_status(pvh_engine_new(rig, &o, &bad), PVH_STATUS_INVALID_MODEL, "damaged model");
-        o.model_dir = "/nonexistent/pvhpose-models";
-        expect_status(pvh_engine_new(rig, &o, &bad), PVH_STATUS_IO, "missing model folder");
-        expect_status(pvh_engine_new(NULL, &opts, &bad), PVH_STATUS_NULL_ARGUMENT, "NULL rig");
-        expect_status(pvh_engine_new(rig, &opts, NULL), PVH_STATUS_NULL_ARGUMENT, "NULL out");
+        expect_status(pvh_engine_options_set_model_dir(o, path), PVH_STATUS_OK, "set model dir");
+        expect_status(pvh_engine_options_set_smoothing(o, false), PVH_STATUS_OK, "smoothing off");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_MODEL, "damaged model");
+        expect_status(pvh_engine_options_set_model_dir(o, "/nonexistent/pvhpose-models"), PVH_STATUS_OK,
+                      "set missing model dir");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_IO, "missing model folder");
+        expect_status(pvh_engine_options_set_scale(NULL, 2), PVH_STATUS_NULL_ARGUMENT, "NULL options");
+        expect_status(pvh_engine_options_new(NULL), PVH_STATUS_NULL_ARGUMENT, "options into NULL");
+        pvh_engine_options_free(o);
+        pvh_engine_options_free(NULL);
+        expect_status(pvh_engine_new(NULL, opts, &bad), PVH_STATUS_NULL_ARGUMENT, "NULL rig");
+        expect_status(pvh_engine_new(rig, opts, NULL), PVH_STATUS_NULL_ARGUMENT, "NULL out");
     }
 
     /* Calibrations that are unusable. */
@@ -289,6 +300,7 @@ int main(int argc, char **argv) {
     pvh_engine_free(engine);
     engine = NULL;
     pvh_engine_free(engine);
+    pvh_engine_options_free(opts);
     pvh_rig_free(rig);
     rig = NULL;
     pvh_rig_free(rig);

@@ -33,7 +33,11 @@ struct RigFree {
 struct EngineFree {
     void operator()(pvh_engine *e) const { pvh_engine_free(e); }
 };
+struct OptionsFree {
+    void operator()(pvh_engine_options *o) const { pvh_engine_options_free(o); }
+};
 using Rig = std::unique_ptr<pvh_rig, RigFree>;
+using Options = std::unique_ptr<pvh_engine_options, OptionsFree>;
 using Engine = std::unique_ptr<pvh_engine, EngineFree>;
 
 std::vector<unsigned char> read_bytes(const std::string &path) {
@@ -62,11 +66,12 @@ int main(int argc, char **argv) {
     Rig rig(raw_rig);
     if (!rig) return 1;
 
-    pvh_engine_options opts;
-    pvh_engine_options_default(&opts);
-    opts.scale = 1;
+    pvh_engine_options *raw_opts = nullptr;
+    check(pvh_engine_options_new(&raw_opts) == PVH_STATUS_OK, "options");
+    Options opts(raw_opts);
+    check(pvh_engine_options_set_scale(opts.get(), 1) == PVH_STATUS_OK, "scale 1");
     pvh_engine *raw_engine = nullptr;
-    check(pvh_engine_new(rig.get(), &opts, &raw_engine) == PVH_STATUS_OK, "engine");
+    check(pvh_engine_new(rig.get(), opts.get(), &raw_engine) == PVH_STATUS_OK, "engine");
     Engine engine(raw_engine);
     if (!engine) return 1;
 

@@ -165,7 +165,7 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
         assert!(out.contains("C++: all checks passed"), "{out}");
     }
 
-    example_builds_with_pkg_config(&dir);
+    example_builds_against_the_installed_library(&dir);
 
     let valgrind = Command::new("valgrind").arg("--version").output().is_ok();
     if !valgrind {
@@ -199,30 +199,89 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// examples/c builds with the two lines its comment gives (pkg-config and the
-/// `pvhpose.pc` that the build writes beside the libraries), runs, and writes its mesh.
-fn example_builds_with_pkg_config(dir: &Path) {
-    let pc = lib_dir().join("pvhpose.pc");
+/// `capi/install.sh` installs the built library into a temporary prefix (from the build
+/// folder, without building again): a stripped `libpvhpose.so` with its soname and version
+/// links, `libpvhpose.a`, `pvhpose.h` and a `pvhpose.pc` with the prefix's paths. Then
+/// examples/c builds with the two lines its comment gives against that prefix, once shared
+/// and once static (`pkg-config --static`), runs, and writes its mesh.
+fn example_builds_against_the_installed_library(dir: &Path) {
+    let prefix = dir.join("prefix");
+    let o = Command::new("bash")
+        .arg(root().join("capi/install.sh"))
+        .arg("--prefix")
+        .arg(&prefix)
+        .arg("--from")
+        .arg(lib_dir())
+        .output()
+        .unwrap();
     assert!(
-        pc.exists(),
-        "{} missing: sdk/build.rs writes it",
-        pc.display()
+        o.status.success(),
+        "install.sh: {}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
     );
-    let flags = Command::new("pkg-config")
-        .args(["--cflags", "--libs", "pvhpose"])
-        .env("PKG_CONFIG_PATH", lib_dir())
-        .output();
-    let flags = match flags {
-        Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout).into_owned(),
-        Ok(o) => panic!("pkg-config pvhpose: {}", String::from_utf8_lossy(&o.stderr)),
-        Err(e) => {
-            println!("pkg-config not installed ({e}): example build skipped");
-            return;
+    let lib = prefix.join("lib");
+    let v: Vec<&str> = pvhpose::VERSION.split('.').collect();
+    let soname = format!("libpvhpose.so.{}.{}", v[0], v[1]);
+    for f in [
+        format!("libpvhpose.so.{}", pvhpose::VERSION),
+        soname.clone(),
+        "libpvhpose.so".into(),
+        "libpvhpose.a".into(),
+    ] {
+        assert!(lib.join(&f).exists(), "{f} not installed");
+    }
+    assert!(prefix.join("include/pvhpose.h").exists());
+    let pc = std::fs::read_to_string(lib.join("pkgconfig/pvhpose.pc")).unwrap();
+    assert!(
+        pc.contains(&format!("libdir={}", lib.display())),
+        "pvhpose.pc points elsewhere:\n{pc}"
+    );
+    assert!(
+        !pc.contains("target/"),
+        "pvhpose.pc names the build folder:\n{pc}"
+    );
+    // The shared library: its soname, and no symbol table or debug sections (stripped).
+    let so = lib.join(format!("libpvhpose.so.{}", pvhpose::VERSION));
+    if let Ok(o) = Command::new("readelf").arg("-d").arg(&so).output() {
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            text.contains(&format!("Library soname: [{soname}]")),
+            "soname: {text}"
+        );
+        let o = Command::new("readelf").arg("-S").arg(&so).output().unwrap();
+        let sections = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            !sections.contains(".debug_") && !sections.contains(" .symtab"),
+            "not stripped:\n{sections}"
+        );
+    }
+    let pkg = |args: &[&str]| {
+        let o = Command::new("pkg-config")
+            .args(args)
+            .arg("pvhpose")
+            .env("PKG_CONFIG_PATH", lib.join("pkgconfig"))
+            .output();
+        match o {
+            Ok(o) if o.status.success() => Some(String::from_utf8_lossy(&o.stdout).into_owned()),
+            Ok(o) => panic!("pkg-config pvhpose: {}", String::from_utf8_lossy(&o.stderr)),
+            Err(e) => {
+                println!("pkg-config not installed ({e}): example build skipped");
+                None
+            }
         }
     };
-    let exe = dir.join("pvhpose_example");
-    let o = Command::new("cc")
-        .args([
+    let Some(shared) = pkg(&["--cflags", "--libs"]) else {
+        return;
+    };
+    let static_flags = pkg(&["--static", "--cflags", "--libs"]).unwrap_or_default();
+    for (kind, flags, extra) in [
+        ("shared", shared, vec![]),
+        ("static", static_flags, vec!["-static-libgcc".to_string()]),
+    ] {
+        let exe = dir.join(format!("pvhpose_example_{kind}"));
+        let mut cmd = Command::new("cc");
+        cmd.args([
             "-std=c11",
             "-Wall",
             "-Wextra",
@@ -230,36 +289,46 @@ fn example_builds_with_pkg_config(dir: &Path) {
             "-pedantic",
             "-O2",
         ])
-        .arg(root().join("examples/c/pvhpose_example.c"))
-        .args(flags.split_whitespace())
-        .arg("-lm")
-        .arg("-o")
-        .arg(&exe)
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "example: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let _ = std::fs::remove_file(dir.join("person0.ply"));
-    // Its arguments: RIG_FILE MATTE_DIR FRAMES.
-    let o = Command::new(&exe)
-        .arg(dir.join("rig.json"))
-        .arg(dir)
-        .arg("3")
-        .env("LD_LIBRARY_PATH", lib_dir())
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&o.stdout);
-    assert!(
-        o.status.success(),
-        "example failed: {text}{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(text.matches(" person ").count() >= 3, "{text}");
-    assert!(text.contains("pelvis ("), "{text}");
-    let ply = std::fs::read(dir.join("person0.ply")).unwrap();
-    assert!(ply.starts_with(b"ply\nformat binary_little_endian 1.0\n"));
-    println!("example: {text}");
+        .arg(root().join("examples/c/pvhpose_example.c"));
+        if kind == "static" {
+            // The archive by path, so the linker cannot pick the shared library beside it.
+            let flags = flags.replace("-lpvhpose", &lib.join("libpvhpose.a").display().to_string());
+            cmd.args(flags.split_whitespace());
+        } else {
+            cmd.args(flags.split_whitespace());
+        }
+        let o = cmd
+            .args(&extra)
+            .arg("-lm")
+            .arg("-o")
+            .arg(&exe)
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "example ({kind}): {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let _ = std::fs::remove_file(dir.join("person0.ply"));
+        // Its arguments: RIG_FILE MATTE_DIR FRAMES. The installed library only: the
+        // build folder is not on the path.
+        let o = Command::new(&exe)
+            .arg(dir.join("rig.json"))
+            .arg(dir)
+            .arg("3")
+            .env("LD_LIBRARY_PATH", &lib)
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            o.status.success(),
+            "example ({kind}) failed: {text}{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(text.matches(" person ").count() >= 3, "{text}");
+        assert!(text.contains("pelvis ("), "{text}");
+        let ply = std::fs::read(dir.join("person0.ply")).unwrap();
+        assert!(ply.starts_with(b"ply\nformat binary_little_endian 1.0\n"));
+        println!("example ({kind}): {text}");
+    }
 }

@@ -30,7 +30,7 @@ static void check(pvh_status s, const char *what) {
 int main(int argc, char **argv) {
     pvh_rig *rig = NULL;
     pvh_engine *engine = NULL;
-    pvh_engine_options opts;
+    pvh_engine_options *opts = NULL;
     size_t cams = 0, k, people = 0, p;
     int f, frames, j;
     unsigned char **buffers;
@@ -48,10 +48,13 @@ int main(int argc, char **argv) {
     check(pvh_rig_from_file(argv[1], PVH_UNIT_DEFAULT, PVH_AXIS_INFER, &rig), "calibration");
     check(pvh_rig_camera_count(rig, &cams), "camera count");
 
-    /* 2. The engine: defaults are x2 volumes, the native backend, 2 threads, the bundled
-     *    models, smoothing on. */
-    check(pvh_engine_options_default(&opts), "options");
-    check(pvh_engine_new(rig, &opts, &engine), "engine");
+    /* 2. The engine: the defaults are x2 volumes, the fastest backend for this CPU, the
+     *    bundled models, smoothing on (NULL options gives the same). Change a setting with
+     *    its setter, e.g. the volume's scale: */
+    check(pvh_engine_options_new(&opts), "options");
+    check(pvh_engine_options_set_scale(opts, 2), "scale");
+    check(pvh_engine_new(rig, opts, &engine), "engine");
+    pvh_engine_options_free(opts); /* the engine keeps its own copy */
 
     /* 3. One matte buffer per camera, reused every frame (your segmentation writes them). */
     buffers = calloc(cams, sizeof *buffers);

@@ -29,7 +29,6 @@ pub mod calib;
 pub mod camera;
 pub mod engine;
 pub mod error;
-pub mod ffi;
 pub mod grid;
 pub mod locate;
 pub mod matte;
