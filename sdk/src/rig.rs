@@ -349,7 +349,11 @@ impl Rig {
     }
 }
 
-/// Rotation from a z-up grid frame to a world whose up is `up`.
+/// Rotation from a z-up grid frame to a world whose up is `up` (grid x is the world axis
+/// after `up` in the cycle x -> y -> z -> x; see [`Rig::grid_rotation`]). Its inverse
+/// takes such a world to z up. It is the project's one up-axis rotation: the data engine
+/// brings motion capture files (y up) to z up with its inverse too, `(x, y, z) ->
+/// (z, x, y)`.
 pub fn grid_rotation_for(up: Axis) -> Rotation3<f64> {
     let z = up.vector();
     // The axis after `up` in the cycle x -> y -> z -> x, always positive.
@@ -418,6 +422,12 @@ mod tests {
             assert!((r.matrix().determinant() - 1.0).abs() < 1e-15);
         }
         assert_eq!(grid_rotation_for(Axis::PosZ), Rotation3::identity());
+        // A y-up world into the grid frame, exactly (the data engine's mocap convention).
+        let to_grid = grid_rotation_for(Axis::PosY).inverse();
+        assert_eq!(
+            to_grid * Vector3::new(1.0, 2.0, 3.0),
+            Vector3::new(3.0, 1.0, 2.0)
+        );
     }
 
     #[test]

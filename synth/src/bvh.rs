@@ -29,14 +29,18 @@
 //! # Units and world frame
 //!
 //! [`FkOptions`] scales every length to metres ([`Units`]: centimetres 0.01, CMU units
-//! 0.056444 = (1/0.45) x 2.54 / 100, metres 1, ...) and rotates the file's up axis
-//! (`+y` for BVH) onto `+z` with a proper rotation ([`up_to_z`]): for `+y` up,
-//! `(x, y, z)_bvh -> (x, -z, y)`, a +90 degree rotation about x. Handedness is preserved,
-//! so the left side of a captured body stays its left side. Positions of every joint *and*
-//! every end site come out per frame in that metric z-up world.
+//! 0.056444 = (1/0.45) x 2.54 / 100, metres 1, ...) and takes the file's up axis (`+y`
+//! for BVH) onto `+z` with the SDK's own up-axis rotation, the one that takes a rig's
+//! world into its z-up grid frame ([`pvhpose::rig::grid_rotation_for`], inverted), so
+//! the data engine and the SDK have one convention: for `+y` up,
+//! `(x, y, z)_bvh -> (z, x, y)`. It is a proper rotation (a signed permutation of the
+//! axes), so the left side of a captured body stays its left side. Positions of every
+//! joint *and* every end site come out per frame in that metric z-up world.
 
 use std::path::Path;
 
+use nalgebra::{Point3, Rotation3, Vector3};
+use pvhpose::rig::grid_rotation_for;
 use pvhpose::Axis;
 
 use crate::{Error, Result};
@@ -101,6 +105,11 @@ impl Channel {
             Channel::Xposition | Channel::Yposition | Channel::Zposition
         )
     }
+
+    /// The rotation by `deg` degrees about this channel's axis (right-handed).
+    fn rotation(self, deg: f64) -> Rotation3<f64> {
+        Rotation3::from_axis_angle(&Vector3::ith_axis(self.axis()), deg.to_radians())
+    }
 }
 
 /// A joint (or end site) of the hierarchy. Joints are stored parents first.
@@ -112,7 +121,7 @@ pub struct Joint {
     /// Index of the parent joint; `None` for a `ROOT`.
     pub parent: Option<usize>,
     /// The `OFFSET`, in file units, in the parent's frame.
-    pub offset: [f64; 3],
+    pub offset: Vector3<f64>,
     /// The channels in declaration order (empty for end sites and channel-less joints).
     pub channels: Vec<Channel>,
     /// Index of this joint's first channel value within a frame.
@@ -159,7 +168,8 @@ impl Units {
 pub struct FkOptions {
     /// Metres per file unit (see [`Units::scale`]).
     pub scale: f64,
-    /// The file's up axis; it is rotated onto +z (see [`up_to_z`]). BVH files are `+y`.
+    /// The file's up axis; it is rotated onto +z (by the inverse of
+    /// [`pvhpose::rig::grid_rotation_for`]). BVH files are `+y`.
     pub up: Axis,
 }
 
@@ -207,105 +217,21 @@ impl Default for FkOptions {
     }
 }
 
-/// A 3x3 matrix, row-major: `m[row][col]`.
-pub type Mat3 = [[f64; 3]; 3];
-
-/// The proper rotation (determinant +1) that takes the source's `up` axis onto +z:
-///
-/// | up | mapping `(x, y, z) ->` | rotation |
-/// |---|---|---|
-/// | `+z` | `(x, y, z)` | identity |
-/// | `-z` | `(x, -y, -z)` | 180 degrees about x |
-/// | `+y` | `(x, -z, y)` | +90 degrees about x |
-/// | `-y` | `(x, z, -y)` | -90 degrees about x |
-/// | `+x` | `(-z, y, x)` | -90 degrees about y |
-/// | `-x` | `(z, y, -x)` | +90 degrees about y |
-pub fn up_to_z(up: Axis) -> Mat3 {
-    match up {
-        Axis::PosZ => [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-        Axis::NegZ => [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]],
-        Axis::PosY => [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
-        Axis::NegY => [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
-        Axis::PosX => [[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]],
-        Axis::NegX => [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]],
-    }
-}
-
-/// `a * b`.
-#[inline]
-pub fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut m = [[0.0; 3]; 3];
-    for (i, row) in m.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            *v = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
-        }
-    }
-    m
-}
-
-/// `a * v`.
-#[inline]
-pub fn mat_vec(a: &Mat3, v: &[f64; 3]) -> [f64; 3] {
-    [
-        a[0][0] * v[0] + a[0][1] * v[1] + a[0][2] * v[2],
-        a[1][0] * v[0] + a[1][1] * v[1] + a[1][2] * v[2],
-        a[2][0] * v[0] + a[2][1] * v[1] + a[2][2] * v[2],
-    ]
-}
-
-/// `a^T * v`.
-#[inline]
-pub fn mat_t_vec(a: &Mat3, v: &[f64; 3]) -> [f64; 3] {
-    [
-        a[0][0] * v[0] + a[1][0] * v[1] + a[2][0] * v[2],
-        a[0][1] * v[0] + a[1][1] * v[1] + a[2][1] * v[2],
-        a[0][2] * v[0] + a[1][2] * v[1] + a[2][2] * v[2],
-    ]
-}
-
-/// Rotation by `deg` degrees about axis 0 (x), 1 (y) or 2 (z), right-handed.
-#[inline]
-pub fn axis_rotation(axis: usize, deg: f64) -> Mat3 {
-    let (s, c) = deg.to_radians().sin_cos();
-    match axis {
-        0 => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
-        1 => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
-        _ => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
-    }
-}
-
-/// Multiplies `m` on the right by the rotation about `axis`, in place: `m = m * R_axis`.
-#[inline]
-fn rotate_right(m: &mut Mat3, axis: usize, deg: f64) {
-    let (s, c) = deg.to_radians().sin_cos();
-    // Columns (a, b) of the two axes the rotation mixes; the third column is unchanged.
-    let (a, b) = match axis {
-        0 => (1, 2),
-        1 => (2, 0),
-        _ => (0, 1),
-    };
-    for row in m.iter_mut() {
-        let (ra, rb) = (row[a], row[b]);
-        row[a] = ra * c + rb * s;
-        row[b] = rb * c - ra * s;
-    }
-}
-
 /// A joint's world transform in one frame: `position` in metres (z up, after
 /// [`FkOptions`]), `rotation` taking the joint's local frame to the world.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointPose {
     /// World position, metres.
-    pub position: [f64; 3],
+    pub position: Point3<f64>,
     /// World orientation of the joint's frame (columns: its axes in the world).
-    pub rotation: Mat3,
+    pub rotation: Rotation3<f64>,
 }
 
 impl Default for JointPose {
     fn default() -> Self {
         JointPose {
-            position: [0.0; 3],
-            rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            position: Point3::origin(),
+            rotation: Rotation3::identity(),
         }
     }
 }
@@ -609,7 +535,7 @@ impl Bvh {
     }
 
     /// The joints' `OFFSET`s, in file units and file axes.
-    pub fn offsets(&self) -> Vec<[f64; 3]> {
+    pub fn offsets(&self) -> Vec<Vector3<f64>> {
         self.joints.iter().map(|j| j.offset).collect()
     }
 
@@ -663,36 +589,33 @@ impl Bvh {
                 ),
             ));
         };
-        let world = up_to_z(opts.up);
-        let s = opts.scale;
+        let world = grid_rotation_for(opts.up).inverse();
         out.resize(self.joints.len(), JointPose::default());
         for (i, j) in self.joints.iter().enumerate() {
             let mut t = j.offset;
-            let mut r: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            let mut r = Rotation3::identity();
             for (k, c) in j.channels.iter().enumerate() {
                 let v = vals[j.first_channel + k];
                 if c.is_position() {
                     t[c.axis()] = v;
                 } else {
-                    rotate_right(&mut r, c.axis(), v);
+                    r *= c.rotation(v);
                 }
             }
-            let t = [t[0] * s, t[1] * s, t[2] * s];
             let (pp, pr) = match j.parent {
                 Some(p) => (out[p].position, out[p].rotation),
-                None => ([0.0; 3], world),
+                None => (Point3::origin(), world),
             };
-            let d = mat_vec(&pr, &t);
             out[i] = JointPose {
-                position: [pp[0] + d[0], pp[1] + d[1], pp[2] + d[2]],
-                rotation: mat_mul(&pr, &r),
+                position: pp + pr * (t * opts.scale),
+                rotation: pr * r,
             };
         }
         Ok(())
     }
 
     /// World positions (metres, z up) of every joint and end site in frame `frame`.
-    pub fn positions(&self, frame: usize, opts: &FkOptions) -> Result<Vec<[f64; 3]>> {
+    pub fn positions(&self, frame: usize, opts: &FkOptions) -> Result<Vec<Point3<f64>>> {
         let mut poses = Vec::with_capacity(self.joints.len());
         self.fk_into(frame, opts, &mut poses)?;
         Ok(poses.into_iter().map(|p| p.position).collect())
@@ -700,7 +623,7 @@ impl Bvh {
 
     /// World positions of every joint in every frame, frame-major:
     /// `out[f * joints().len() + j]`.
-    pub fn all_positions(&self, opts: &FkOptions) -> Result<Vec<[f64; 3]>> {
+    pub fn all_positions(&self, opts: &FkOptions) -> Result<Vec<Point3<f64>>> {
         let n = self.joints.len();
         let mut out = Vec::with_capacity(n * self.num_frames);
         let mut poses = Vec::with_capacity(n);
@@ -864,7 +787,7 @@ fn parse_hierarchy(tk: &mut Tokens<'_>) -> Result<Vec<Joint>> {
                 joints.push(Joint {
                     name,
                     parent,
-                    offset: [0.0; 3],
+                    offset: Vector3::zeros(),
                     channels: Vec::new(),
                     first_channel: channels,
                     end_site,
@@ -883,7 +806,7 @@ fn parse_hierarchy(tk: &mut Tokens<'_>) -> Result<Vec<Joint>> {
                             let x = tk.number(&what)?;
                             let y = tk.number(&what)?;
                             let z = tk.number(&what)?;
-                            joints[cur].offset = [x, y, z];
+                            joints[cur].offset = Vector3::new(x, y, z);
                             have_offset = true;
                         }
                         "CHANNELS" => {
@@ -990,45 +913,33 @@ fn parse_hierarchy(tk: &mut Tokens<'_>) -> Result<Vec<Joint>> {
 mod tests {
     use super::*;
 
-    fn det(m: &Mat3) -> f64 {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    /// The channel rotations are the textbook right-handed ones, `Rz(90)` taking x to y.
+    #[test]
+    fn channel_rotations_are_right_handed() {
+        let cases = [
+            (Channel::Xrotation, Vector3::y(), Vector3::z()),
+            (Channel::Yrotation, Vector3::z(), Vector3::x()),
+            (Channel::Zrotation, Vector3::x(), Vector3::y()),
+        ];
+        for (c, from, to) in cases {
+            assert!((c.rotation(90.0) * from - to).norm() < 1e-15, "{c:?}");
+            assert_eq!(c.rotation(0.0), Rotation3::identity());
+        }
     }
 
+    /// A `+y` file is brought to z up as the SDK takes a `+y`-up rig's world into its
+    /// grid frame: `(x, y, z) -> (z, x, y)`.
     #[test]
-    fn up_to_z_is_proper_and_maps_up() {
-        for up in [
-            Axis::PosX,
-            Axis::NegX,
-            Axis::PosY,
-            Axis::NegY,
-            Axis::PosZ,
-            Axis::NegZ,
-        ] {
-            let m = up_to_z(up);
-            assert!((det(&m) - 1.0).abs() < 1e-12, "{up}");
-            let u = up.vector();
-            let v = mat_vec(&m, &[u[0], u[1], u[2]]);
-            assert_eq!(v, [0.0, 0.0, 1.0], "{up}");
-        }
-        let m = up_to_z(Axis::PosY);
-        assert_eq!(mat_vec(&m, &[1.0, 2.0, 3.0]), [1.0, -3.0, 2.0]);
-    }
-
-    #[test]
-    fn rotate_right_matches_matrix_product() {
-        let base = mat_mul(&axis_rotation(0, 20.0), &axis_rotation(1, -35.0));
-        for axis in 0..3 {
-            let mut m = base;
-            rotate_right(&mut m, axis, 47.0);
-            let r = mat_mul(&base, &axis_rotation(axis, 47.0));
-            for i in 0..3 {
-                for j in 0..3 {
-                    assert!((m[i][j] - r[i][j]).abs() < 1e-14);
-                }
-            }
-        }
+    fn y_up_files_use_the_sdk_rotation() {
+        let text = "HIERARCHY\nROOT r\n{\n OFFSET 1 2 3\n CHANNELS 1 Xrotation\n}\n\
+                    MOTION\nFrames: 1\nFrame Time: 0.5\n0\n";
+        let bvh = Bvh::parse(text).expect("parse");
+        let p = bvh
+            .positions(0, &FkOptions::new(Units::Metres))
+            .expect("fk");
+        assert_eq!(p, [Point3::new(3.0, 1.0, 2.0)]);
+        let raw = bvh.positions(0, &FkOptions::raw()).expect("fk");
+        assert_eq!(raw, [Point3::new(1.0, 2.0, 3.0)]);
     }
 
     #[test]

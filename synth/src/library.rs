@@ -18,9 +18,21 @@
 //!
 //! Bandai-Namco 2's actions are numbered in alphabetical order from 0 over its ten actions
 //! ([`BANDAI2_ACTIONS`]), whatever subset of the files is present.
+//!
+//! # Heading
+//!
+//! [`load`] turns every retargeted clip a quarter turn about z ([`clip_turn`]). The
+//! retargeting brings a y-up file to z up with the SDK's up-axis rotation, `(x, y, z) ->
+//! (z, x, y)`; before it did, the data engine used its own, `(x, -z, y)`, and the turn
+//! takes the one onto the other exactly (a signed permutation of the axes, no rounding).
+//! So a seed still makes the shards it made before, and the committed evaluation fixture
+//! (`tests/data/eval`) still describes them. Every sample's heading is drawn uniformly
+//! ([`crate::sample`]), so the turn changes no distribution, only which sample a seed
+//! gives.
 
 use std::path::{Path, PathBuf};
 
+use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
 
 use crate::retarget::{self, Motion26};
@@ -297,10 +309,25 @@ pub fn catalogue(root: &Path) -> Result<Vec<Clip>> {
     Ok(clips)
 }
 
-/// Load a clip's motion onto the canonical skeleton. DeepMimic clips need the
-/// character file (`humanoid3d_character.txt`, or the repository copy's
+/// The quarter turn about z that [`load`] gives every clip (x -> -y, y -> x; see the
+/// module docs for why), exact.
+pub fn clip_turn() -> Rotation3<f32> {
+    Rotation3::from_basis_unchecked(&[-Vector3::y(), Vector3::x(), Vector3::z()])
+}
+
+/// Load a clip's motion onto the canonical skeleton, turned by [`clip_turn`]. DeepMimic
+/// clips need the character file (`humanoid3d_character.txt`, or the repository copy's
 /// `deepmimic_humanoid3d_character.txt`), found beside the clip or one folder up.
 pub fn load(root: &Path, clip: &Clip) -> Result<Motion26> {
+    let mut motion = retarget_clip(root, clip)?;
+    let turn = clip_turn();
+    for joint in motion.frames.iter_mut().flatten() {
+        *joint = (turn * Vector3::from(*joint)).into();
+    }
+    Ok(motion)
+}
+
+fn retarget_clip(root: &Path, clip: &Clip) -> Result<Motion26> {
     let path = root.join(&clip.path);
     if clip.dataset == "deepmimic" {
         let dir = path.parent().unwrap_or(root);
@@ -328,6 +355,20 @@ mod tests {
 
     fn id(p: &str) -> Clip {
         identify(Path::new(p)).unwrap()
+    }
+
+    /// The turn after the SDK's rotation is the mapping the data engine used before,
+    /// `(x, y, z)_file -> (x, -z, y)`, bit for bit.
+    #[test]
+    fn clip_turn_restores_the_old_mapping() {
+        let sdk = pvhpose::rig::grid_rotation_for(pvhpose::Axis::PosY).inverse();
+        for p in [[1.0f64, 2.0, 3.0], [-0.37, 1.0e-3, 12.5], [0.1, -0.2, 0.3]] {
+            let z_up = sdk * Vector3::from(p);
+            let turned = clip_turn() * z_up.map(|v| v as f32);
+            let old = [p[0], -p[2], p[1]].map(|v| v as f32);
+            assert_eq!(<[f32; 3]>::from(turned), old, "{p:?}");
+        }
+        assert_eq!(clip_turn().matrix().determinant(), 1.0);
     }
 
     #[test]

@@ -82,10 +82,12 @@
 
 use std::path::Path;
 
+use nalgebra::{Point3, Quaternion, Rotation3, UnitQuaternion, Vector3};
+use pvhpose::rig::grid_rotation_for;
 use pvhpose::skeleton::{Joint as C, Pose, NUM_JOINTS};
 use pvhpose::Axis;
 
-use crate::bvh::{mat_mul, mat_vec, up_to_z, Bvh, FkOptions, JointPose, Mat3, Units};
+use crate::bvh::{Bvh, FkOptions, JointPose, Units};
 use crate::{Error, Result};
 
 /// Thigh + shin (hip-joint centre to knee to ankle) as a fraction of stature.
@@ -302,34 +304,17 @@ impl Motion26 {
 }
 
 // ---------------------------------------------------------------------------------------
-// Small vector helpers.
+// The two operations the rules are written in.
 
-type V3 = [f64; 3];
+/// `lerp(a, b, t) = a + t (b - a)`, as the module docs write it.
+fn lerp(a: Point3<f64>, b: Point3<f64>, t: f64) -> Point3<f64> {
+    a + (b - a) * t
+}
 
-fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn add(a: V3, b: V3) -> V3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn scale(a: V3, s: f64) -> V3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn norm(a: V3) -> f64 {
-    dot(a, a).sqrt()
-}
-fn dist(a: V3, b: V3) -> f64 {
-    norm(sub(a, b))
-}
-fn lerp(a: V3, b: V3, t: f64) -> V3 {
-    add(a, scale(sub(b, a), t))
-}
-fn unit(a: V3) -> Option<V3> {
-    let n = norm(a);
-    (n > 1e-12 && n.is_finite()).then(|| scale(a, 1.0 / n))
+/// The unit vector along `v`, or `None` for a (near-)zero or overflowing one.
+fn unit(v: Vector3<f64>) -> Option<Vector3<f64>> {
+    let n = v.norm();
+    (n > 1e-12 && n.is_finite()).then(|| v * n.recip())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -341,15 +326,15 @@ enum Pt {
     J(usize),
     Lerp(usize, usize, f64),
     /// A point fixed in a joint's frame: `position + R * offset`.
-    Local(usize, V3),
+    Local(usize, Vector3<f64>),
 }
 
 impl Pt {
-    fn eval(self, p: &[JointPose]) -> V3 {
+    fn eval(self, p: &[JointPose]) -> Point3<f64> {
         match self {
             Pt::J(i) => p[i].position,
             Pt::Lerp(a, b, t) => lerp(p[a].position, p[b].position, t),
-            Pt::Local(j, o) => add(p[j].position, mat_vec(&p[j].rotation, &o)),
+            Pt::Local(j, o) => p[j].position + p[j].rotation * o,
         }
     }
 }
@@ -359,11 +344,11 @@ enum Crown {
     /// A crown end site or other point.
     Point(Pt),
     /// Rule A: along the head joint's local axis to 0.182 H above the neck.
-    Extend { joint: usize, axis: V3 },
+    Extend { joint: usize, axis: Vector3<f64> },
     /// Rule B: above the eyes along the head's local up axis.
     Eyes {
         joint: usize,
-        axis: V3,
+        axis: Vector3<f64>,
         l_eye: usize,
         r_eye: usize,
     },
@@ -374,7 +359,7 @@ enum HandDir {
     /// Wrist towards this joint.
     Toward(usize),
     /// This local axis of the wrist joint.
-    Axis(V3),
+    Axis(Vector3<f64>),
     /// Along the forearm (elbow to wrist).
     Forearm,
 }
@@ -447,7 +432,7 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
         file: bvh.source(),
         family,
     };
-    let unit_offset = |j: usize, needed_for: C| -> Result<V3> {
+    let unit_offset = |j: usize, needed_for: C| -> Result<Vector3<f64>> {
         let o = bvh.joints()[j].offset;
         unit(o).ok_or_else(|| Error::MissingJoint {
             file: bvh.source().to_owned(),
@@ -586,7 +571,7 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
                 head: Pt::J(head),
                 crown: Crown::Eyes {
                     joint: head,
-                    axis: [0.0, 1.0, 0.0],
+                    axis: Vector3::y(),
                     l_eye: lk.get("leftEye", C::HeadTop)?,
                     r_eye: lk.get("rightEye", C::HeadTop)?,
                 },
@@ -608,24 +593,21 @@ fn deepmimic_not_bvh() -> Error {
 /// The reference stature `H` from the legs of a frame (see the module docs).
 fn stature(p: &[JointPose], l: &Side, r: &Side) -> f64 {
     let leg = |s: &Side| {
-        dist(p[s.hip].position, p[s.knee].position) + dist(p[s.knee].position, p[s.ankle].position)
+        (p[s.hip].position - p[s.knee].position).norm()
+            + (p[s.knee].position - p[s.ankle].position).norm()
     };
     0.5 * (leg(l) + leg(r)) / LEG_FRACTION
 }
 
-fn to_f32(v: V3) -> [f32; 3] {
-    [v[0] as f32, v[1] as f32, v[2] as f32]
-}
-
 /// Fills the arm and leg of one side.
-fn apply_side(p: &[JointPose], s: &Side, h: f64, out: &mut [V3; NUM_JOINTS], left: bool) {
+fn apply_side(p: &[JointPose], s: &Side, h: f64, out: &mut [Point3<f64>; NUM_JOINTS], left: bool) {
     let pick = |l: C, r: C| if left { l.index() } else { r.index() };
     let wrist = p[s.wrist].position;
     let elbow = p[s.elbow].position;
-    let forearm = unit(sub(wrist, elbow)).unwrap_or([0.0, 0.0, -1.0]);
+    let forearm = unit(wrist - elbow).unwrap_or(Vector3::new(0.0, 0.0, -1.0));
     let d = match s.hand {
-        HandDir::Toward(j) => unit(sub(p[j].position, wrist)),
-        HandDir::Axis(a) => unit(mat_vec(&p[s.wrist].rotation, &a)),
+        HandDir::Toward(j) => unit(p[j].position - wrist),
+        HandDir::Axis(a) => unit(p[s.wrist].rotation * a),
         HandDir::Forearm => None,
     }
     .unwrap_or(forearm);
@@ -634,8 +616,8 @@ fn apply_side(p: &[JointPose], s: &Side, h: f64, out: &mut [V3; NUM_JOINTS], lef
     out[pick(C::LShoulder, C::RShoulder)] = p[s.shoulder].position;
     out[pick(C::LElbow, C::RElbow)] = elbow;
     out[pick(C::LWrist, C::RWrist)] = wrist;
-    out[pick(C::LHand, C::RHand)] = add(wrist, scale(d, HAND_CENTRE * lh));
-    out[pick(C::LHandTip, C::RHandTip)] = add(wrist, scale(d, lh));
+    out[pick(C::LHand, C::RHand)] = wrist + d * (HAND_CENTRE * lh);
+    out[pick(C::LHandTip, C::RHandTip)] = wrist + d * lh;
     out[pick(C::LHip, C::RHip)] = p[s.hip].position;
     out[pick(C::LKnee, C::RKnee)] = p[s.knee].position;
     out[pick(C::LAnkle, C::RAnkle)] = p[s.ankle].position;
@@ -644,7 +626,7 @@ fn apply_side(p: &[JointPose], s: &Side, h: f64, out: &mut [V3; NUM_JOINTS], lef
 
 fn apply_rules(p: &[JointPose], r: &Rules) -> Pose {
     let h = stature(p, &r.left, &r.right);
-    let mut out = [[0.0f64; 3]; NUM_JOINTS];
+    let mut out = [Point3::origin(); NUM_JOINTS];
     apply_side(p, &r.left, h, &mut out, true);
     apply_side(p, &r.right, h, &mut out, false);
     out[C::Pelvis.index()] = lerp(out[C::LHip.index()], out[C::RHip.index()], 0.5);
@@ -657,9 +639,9 @@ fn apply_rules(p: &[JointPose], r: &Rules) -> Pose {
     out[C::HeadTop.index()] = match r.crown {
         Crown::Point(pt) => pt.eval(p),
         Crown::Extend { joint, axis } => {
-            let u = unit(mat_vec(&p[joint].rotation, &axis)).unwrap_or([0.0, 0.0, 1.0]);
-            let l = (NECK_TO_CROWN_FRACTION * h - dist(head, neck)).max(0.06 * h);
-            add(head, scale(u, l))
+            let u = unit(p[joint].rotation * axis).unwrap_or(Vector3::z());
+            let l = (NECK_TO_CROWN_FRACTION * h - (head - neck).norm()).max(0.06 * h);
+            head + u * l
         }
         Crown::Eyes {
             joint,
@@ -667,15 +649,15 @@ fn apply_rules(p: &[JointPose], r: &Rules) -> Pose {
             l_eye,
             r_eye,
         } => {
-            let u = unit(mat_vec(&p[joint].rotation, &axis)).unwrap_or([0.0, 0.0, 1.0]);
+            let u = unit(p[joint].rotation * axis).unwrap_or(Vector3::z());
             let e = lerp(p[l_eye].position, p[r_eye].position, 0.5);
-            let l = dot(sub(e, head), u) + EYE_TO_CROWN_FRACTION * h;
-            add(head, scale(u, l))
+            let l = (e - head).dot(&u) + EYE_TO_CROWN_FRACTION * h;
+            head + u * l
         }
     };
     let mut pose = [[0.0f32; 3]; NUM_JOINTS];
     for (o, v) in pose.iter_mut().zip(out.iter()) {
-        *o = to_f32(*v);
+        *o = v.coords.map(|x| x as f32).into();
     }
     pose
 }
@@ -856,7 +838,7 @@ pub struct DmJoint {
     /// The joint type.
     pub kind: DmJointKind,
     /// Position in the parent's frame, metres (`AttachX/Y/Z`).
-    pub attach: V3,
+    pub attach: Vector3<f64>,
 }
 
 /// A DeepMimic character (`humanoid3d_character.txt`): the skeleton, plus the two body
@@ -868,7 +850,7 @@ pub struct DeepMimicCharacter {
     /// Crown height above the neck joint (top of the `neck` body sphere).
     crown: f64,
     /// Ball of the foot in the ankle frames (left, right).
-    balls: [V3; 2],
+    balls: [Vector3<f64>; 2],
 }
 
 /// A DeepMimic motion: keyframes `[dt, root pos (3), root quat (4), joint values...]`.
@@ -965,7 +947,7 @@ impl DeepMimicCharacter {
                 name: jname,
                 parent,
                 kind,
-                attach: [num("AttachX")?, num("AttachY")?, num("AttachZ")?],
+                attach: Vector3::new(num("AttachX")?, num("AttachY")?, num("AttachZ")?),
             });
         }
         let missing = |what: &str, for_: C| Error::MissingJoint {
@@ -975,24 +957,25 @@ impl DeepMimicCharacter {
             needed_for: for_.name().to_owned(),
         };
         let bodies = v.get("BodyDefs").and_then(|b| b.as_array());
-        let body = |bname: &str, shape: &str| -> Option<(V3, V3)> {
+        // (position in the joint's frame, the shape's three parameters)
+        let body = |bname: &str, shape: &str| -> Option<(Vector3<f64>, [f64; 3])> {
             let b = bodies?.iter().find(|b| {
                 b.get("Name").and_then(|x| x.as_str()) == Some(bname)
                     && b.get("Shape").and_then(|x| x.as_str()) == Some(shape)
             })?;
             let g = |k: &str| b.get(k).and_then(|x| x.as_f64());
             Some((
-                [g("AttachX")?, g("AttachY")?, g("AttachZ")?],
+                Vector3::new(g("AttachX")?, g("AttachY")?, g("AttachZ")?),
                 [g("Param0")?, g("Param1")?, g("Param2")?],
             ))
         };
         let (head_at, head_p) = body("neck", "sphere")
             .ok_or_else(|| missing("BodyDefs `neck` (sphere)", C::HeadTop))?;
         let crown = head_at[1] + 0.5 * head_p[0];
-        let ball = |side: &str, for_: C| -> Result<V3> {
+        let ball = |side: &str, for_: C| -> Result<Vector3<f64>> {
             let (a, p) = body(&format!("{side}_ankle"), "box")
                 .ok_or_else(|| missing(&format!("BodyDefs `{side}_ankle` (box)"), for_))?;
-            Ok([a[0] - 0.5 * p[0] + 0.73 * p[0], a[1], a[2]])
+            Ok(Vector3::new(a[0] - 0.5 * p[0] + 0.73 * p[0], a[1], a[2]))
         };
         let balls = [ball("left", C::LToe)?, ball("right", C::RToe)?];
         let ch = DeepMimicCharacter {
@@ -1015,8 +998,9 @@ impl DeepMimicCharacter {
     }
 
     /// Forward kinematics of one keyframe (`[dt, root pos, root quat, ...]`) into `out`:
-    /// world positions (metres) and orientations, with DeepMimic's y up rotated onto z
-    /// (`(x, y, z) -> (x, -z, y)`, as for BVH).
+    /// world positions (metres) and orientations, with DeepMimic's y up rotated onto z as
+    /// for BVH (the SDK's rotation, [`pvhpose::rig::grid_rotation_for`] inverted:
+    /// `(x, y, z) -> (z, x, y)`).
     pub fn fk_into(&self, frame: &[f64], out: &mut Vec<JointPose>) -> Result<()> {
         if frame.len() != self.frame_len() {
             return Err(Error::arg(
@@ -1029,69 +1013,50 @@ impl DeepMimicCharacter {
                 ),
             ));
         }
-        let world = up_to_z(Axis::PosY);
+        let world = grid_rotation_for(Axis::PosY).inverse();
         out.resize(self.joints.len(), JointPose::default());
         let mut k = 1;
         for (i, j) in self.joints.iter().enumerate() {
             let (t, r) = match j.kind {
                 DmJointKind::Root => {
-                    let t = [frame[k], frame[k + 1], frame[k + 2]];
+                    let t = Vector3::new(frame[k], frame[k + 1], frame[k + 2]);
                     let q = quat(&frame[k + 3..k + 7], &self.source, &j.name)?;
                     (t, q)
                 }
                 DmJointKind::Spherical => {
                     (j.attach, quat(&frame[k..k + 4], &self.source, &j.name)?)
                 }
-                DmJointKind::Revolute => {
-                    let (s, c) = frame[k].sin_cos();
-                    (j.attach, [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-                }
-                DmJointKind::Fixed => (
+                DmJointKind::Revolute => (
                     j.attach,
-                    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    Rotation3::from_axis_angle(&Vector3::z_axis(), frame[k]),
                 ),
+                DmJointKind::Fixed => (j.attach, Rotation3::identity()),
             };
             k += j.kind.dofs();
             let (pp, pr) = match j.parent {
                 Some(p) => (out[p].position, out[p].rotation),
-                None => ([0.0; 3], world),
+                None => (Point3::origin(), world),
             };
             out[i] = JointPose {
-                position: add(pp, mat_vec(&pr, &t)),
-                rotation: mat_mul(&pr, &r),
+                position: pp + pr * t,
+                rotation: pr * r,
             };
         }
         Ok(())
     }
 }
 
-/// Rotation matrix of a quaternion `(w, x, y, z)` (normalised here).
-fn quat(q: &[f64], file: &str, joint: &str) -> Result<Mat3> {
-    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+/// The rotation of a quaternion given as `(w, x, y, z)` (normalised here).
+fn quat(q: &[f64], file: &str, joint: &str) -> Result<Rotation3<f64>> {
+    let quaternion = Quaternion::new(q[0], q[1], q[2], q[3]);
+    let n = quaternion.norm();
     if !(n > 1e-6 && n.is_finite()) {
         return Err(Error::arg(
             "frame",
             format!("{file}: joint `{joint}`: quaternion {q:?} has no direction; expected (w, x, y, z) of unit length"),
         ));
     }
-    let (w, x, y, z) = (q[0] / n, q[1] / n, q[2] / n, q[3] / n);
-    Ok([
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ])
+    Ok(UnitQuaternion::from_quaternion(quaternion).to_rotation_matrix())
 }
 
 /// 1-based line where each element of the top-level `"Frames"` array starts.
@@ -1223,8 +1188,8 @@ pub fn retarget_deepmimic(ch: &DeepMimicCharacter, motion: &DeepMimicMotion) -> 
         spine: Pt::J(chest),
         chest: Pt::Lerp(chest, neck, 1.0 / 3.0),
         neck: Pt::J(neck),
-        head: Pt::Local(neck, [0.0, 0.45 * ch.crown, 0.0]),
-        crown: Crown::Point(Pt::Local(neck, [0.0, ch.crown, 0.0])),
+        head: Pt::Local(neck, Vector3::new(0.0, 0.45 * ch.crown, 0.0)),
+        crown: Crown::Point(Pt::Local(neck, Vector3::new(0.0, ch.crown, 0.0))),
         left: side(true)?,
         right: side(false)?,
     };

@@ -4,6 +4,7 @@
 mod common;
 
 use common::repo_mocap;
+use nalgebra::Point3;
 use pvhpose::Axis;
 use pvhpose_synth::bvh::{Bvh, Channel, FkOptions, Units};
 use pvhpose_synth::retarget::{
@@ -15,7 +16,7 @@ fn handcheck_text() -> String {
     std::fs::read_to_string(repo_mocap().join("handcheck.bvh")).expect("handcheck.bvh")
 }
 
-fn assert_close(got: [f64; 3], want: [f64; 3], what: &str) {
+fn assert_close(got: Point3<f64>, want: [f64; 3], what: &str) {
     for k in 0..3 {
         assert!(
             (got[k] - want[k]).abs() < 1e-9,
@@ -58,7 +59,7 @@ fn handcheck_fk() {
     assert_eq!(bvh.num_frames(), 2);
     assert_eq!(bvh.num_channels(), 18);
     assert!((bvh.fps() - 25.0).abs() < 1e-12);
-    assert_eq!(bvh.offsets()[4], [7.0, 7.0, 7.0]);
+    assert_eq!(bvh.offsets()[4], nalgebra::Vector3::new(7.0, 7.0, 7.0));
     assert_eq!(
         bvh.joints()[4].channels,
         [
@@ -105,16 +106,20 @@ fn handcheck_fk() {
     let mut poses = Vec::new();
     bvh.fk_into(0, &raw, &mut poses).expect("fk");
     let r1 = [[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]];
-    for (got, want) in poses[1].rotation.iter().zip(r1.iter()) {
-        assert_close(*got, *want, "R1");
+    for (i, want) in r1.iter().enumerate() {
+        for (j, w) in want.iter().enumerate() {
+            let got = poses[1].rotation[(i, j)];
+            assert!((got - w).abs() < 1e-12, "R1[{i}][{j}]: got {got}, want {w}");
+        }
     }
 
-    // Centimetres and the BVH's y up: (x, y, z) -> 0.01 (x, -z, y).
+    // Centimetres and the BVH's y up, brought to z up as the SDK takes a y-up rig's
+    // world into its grid frame: (x, y, z) -> 0.01 (z, x, y).
     let m = bvh
         .positions(0, &FkOptions::new(Units::Centimetres))
         .expect("fk");
     for (g, w) in m.iter().zip(want0.iter()) {
-        assert_close(*g, [0.01 * w[0], -0.01 * w[2], 0.01 * w[1]], "y-up cm");
+        assert_close(*g, [0.01 * w[2], 0.01 * w[0], 0.01 * w[1]], "y-up cm");
     }
     // Declaring z up keeps the axes.
     let m = bvh
@@ -353,12 +358,14 @@ fn deepmimic_bad_input() {
 
 /// DeepMimic FK by hand: identity rotations except the right knee at -90 degrees. The
 /// humanoid is y up with x forward and z to the right; the world is z up, `(x, y, z) ->
-/// (x, -z, y)`. Root at height 0.9; chest 0.236151 above it, neck 0.223894 above that; right
-/// hip at z = +0.084887 (to the right, so world y = -0.084887); right knee 0.421546 below
-/// the hip; the ankle's offset `(0, -0.40987, 0)` turned by `Rz(-90)` is `(-0.40987, 0, 0)`:
-/// straight back. The right ball of the foot, `(0.0857, -0.0225, 0)` in the ankle frame (73 %
-/// of the 0.177 m foot box from the heel), turned by `Rz(-90)`, is `(-0.0225, -0.0857, 0)`:
-/// world `(-0.0225, 0, -0.0857)` from the ankle. The crown is `0.175 + 0.205 / 2 = 0.2775` above the neck.
+/// (z, x, y)` (the SDK's rotation, as for BVH): forward is world +y, right is world +x.
+/// Root at height 0.9; chest 0.236151 above it, neck 0.223894 above that; right hip at
+/// z = +0.084887 (to the right, so world x = +0.084887); right knee 0.421546 below the hip;
+/// the ankle's offset `(0, -0.40987, 0)` turned by `Rz(-90)` is `(-0.40987, 0, 0)`: straight
+/// back, world `(0, -0.40987, 0)`. The right ball of the foot, `(0.0857, -0.0225, 0)` in the
+/// ankle frame (73 % of the 0.177 m foot box from the heel), turned by `Rz(-90)`, is
+/// `(-0.0225, -0.0857, 0)`: world `(0, -0.0225, -0.0857)` from the ankle. The crown is
+/// `0.175 + 0.205 / 2 = 0.2775` above the neck.
 #[test]
 fn deepmimic_fk_by_hand() {
     let dir = repo_mocap();
@@ -386,20 +393,20 @@ fn deepmimic_fk_by_hand() {
     let at = |n: &str| poses[names.iter().position(|m| *m == n).expect(n)].position;
     assert_close(at("root"), [0.0, 0.0, 0.9], "root");
     assert_close(at("neck"), [0.0, 0.0, 0.9 + 0.236151 + 0.223894], "neck");
-    assert_close(at("right_hip"), [0.0, -0.084887, 0.9], "right_hip");
+    assert_close(at("right_hip"), [0.084887, 0.0, 0.9], "right_hip");
     assert_close(
         at("right_knee"),
-        [0.0, -0.084887, 0.9 - 0.421546],
+        [0.084887, 0.0, 0.9 - 0.421546],
         "right_knee",
     );
     assert_close(
         at("right_ankle"),
-        [-0.40987, -0.084887, 0.9 - 0.421546],
+        [0.084887, -0.40987, 0.9 - 0.421546],
         "right_ankle",
     );
     assert_close(
         at("left_ankle"),
-        [0.0, 0.084887, 0.9 - 0.421546 - 0.40987],
+        [-0.084887, 0.0, 0.9 - 0.421546 - 0.40987],
         "left_ankle",
     );
     let text = format!("{{\"Loop\": \"none\", \"Frames\": [{f:?}, {f:?}]}}");
@@ -427,7 +434,7 @@ fn deepmimic_fk_by_hand() {
     );
     tol(
         g(J::RToe),
-        [-0.40987 - 0.0225, -0.084887, 0.9 - 0.421546 - ball],
+        [0.084887, -0.40987 - 0.0225, 0.9 - 0.421546 - ball],
         "r_toe",
     );
 }
