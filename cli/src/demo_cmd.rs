@@ -18,7 +18,7 @@ use pvhpose::engine::INPUT_RES;
 use pvhpose::skeleton::{Pose, JOINTS};
 use pvhpose::{
     BackendKind, BackendOptions, Camera, Combine, Engine, EngineOptions, Frame, MatteView, Person,
-    PvhBuilder, PvhOptions, Rig, UpAxis,
+    Rig,
 };
 use pvhpose_synth::dataset;
 use pvhpose_synth::library::Split;
@@ -26,6 +26,7 @@ use pvhpose_synth::rigs;
 use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
 use serde_json::json;
 
+use crate::pvh_cmd::{fit_rig, ImageFile};
 use crate::render::{self, View};
 use crate::CliResult;
 
@@ -141,28 +142,16 @@ fn project(cam: &Camera, pose: &Pose) -> Vec<[f32; 2]> {
         .collect()
 }
 
-/// The coarse PVH the network saw (rebuilt with the engine's settings on its box) and
-/// the up-scaled volume, both seen from [`NOVEL_VIEW`].
-fn volume_tiles(
-    rig: &Rig,
-    combine: Combine,
-    person: &Person,
-    mattes: &[MatteView<'_>],
-) -> CliResult<Vec<RgbImage>> {
-    let builder = PvhBuilder::new(
-        rig,
-        PvhOptions {
-            combine,
-            ..Default::default()
-        },
-    )?;
-    let pvh = builder.build(&person.grid, mattes)?;
+/// The input PVH the network read (the engine's own, on the person's box) and the
+/// up-scaled volume, both seen from [`NOVEL_VIEW`].
+fn volume_tiles(person: &Person) -> CliResult<Vec<RgbImage>> {
+    let pvh = person.input_view()?;
     let vol = person.volume_view()?;
     // Rendered large, then zoomed onto the body, the same way for both.
     let big = 3 * TILE;
     Ok(vec![
         render::zoom_to_content(
-            &render::surface(&pvh.data.view(), 0.5, NOVEL_VIEW, big, [0.6, 0.75, 0.9]),
+            &render::surface(&pvh, 0.5, NOVEL_VIEW, big, [0.6, 0.75, 0.9]),
             TILE,
         ),
         render::zoom_to_content(
@@ -343,7 +332,6 @@ fn synthetic(a: &DemoArgs, options: EngineOptions) -> CliResult {
             .into());
     };
     let s = &samples[f];
-    let views = mattes_of(s)?;
     let p = &p;
     let mut tiles = Vec::new();
     let cams = gen.rig().cameras();
@@ -357,7 +345,7 @@ fn synthetic(a: &DemoArgs, options: EngineOptions) -> CliResult {
         render::skeleton(&mut img, &est, 1.0);
         tiles.push(render::crop_around(&img, &truth, TILE));
     }
-    tiles.extend(volume_tiles(gen.rig(), options.combine, p, &views)?);
+    tiles.extend(volume_tiles(p)?);
     let sheet = a.out.join("contact-sheet.png");
     save_png(&render::row(&tiles), &sheet)?;
     let mesh = p.mesh(0.5)?;
@@ -389,7 +377,7 @@ fn panoptic(a: &DemoArgs, options: EngineOptions) -> CliResult {
     );
     let calib_path = dir.join("calibration_150821_dance1_hd.json");
     let full = calib::load(&calib_path, &LoadOptions::default())?;
-    let (mut cams, mut images, mut plates) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut files, mut images, mut plates) = (Vec::new(), Vec::new(), Vec::new());
     for cam in full.cameras() {
         let (ip, bp) = (
             dir.join(format!("{}_frame285.jpg", cam.name())),
@@ -400,33 +388,24 @@ fn panoptic(a: &DemoArgs, options: EngineOptions) -> CliResult {
         }
         let img = crate::images::rgb(&ip)?;
         let bg = crate::images::rgb(&bp)?;
-        cams.push(crate::pvh_cmd::fit_camera(
-            cam,
-            img.width(),
-            img.height(),
-            &ip,
-        )?);
+        files.push(ImageFile::new(cam, img.width(), img.height(), ip));
         images.push(img);
         plates.push(bg);
     }
-    if cams.is_empty() {
+    if files.is_empty() {
         return Err(format!(
             "{}: no hd_00_XX_frame285.jpg with its frame0.jpg clean plate",
             dir.display()
         )
         .into());
     }
-    let mut rig = Rig::new(cams, UpAxis::Declared(full.up()))?;
-    if let Some(v) = full.declared_capture_volume() {
-        rig = rig.with_capture_volume(v)?;
-    }
+    let rig = fit_rig(&full, &files)?;
     // 29 views: tolerate three that miss a limb (the bundled frames' mattes are not perfect).
     let options = EngineOptions {
         combine: Combine::Robust { tolerate: 3 },
         smoothing: false,
         ..options
     };
-    let combine = options.combine;
     let mut engine = Engine::new(&rig, options)?;
     let clean = plates
         .iter()
@@ -462,10 +441,6 @@ fn panoptic(a: &DemoArgs, options: EngineOptions) -> CliResult {
     for (plate, img) in clean.iter().zip(&views_rgb) {
         mattes.push(sub.subtract_matte(plate, *img)?.0);
     }
-    let views = mattes
-        .iter()
-        .map(|m| m.view())
-        .collect::<Vec<MatteView<'_>>>();
     // No 3-D truth is bundled for this frame: check instead that the joints project onto
     // the dancer's silhouette in every camera.
     let (mut inside, mut total) = (0usize, 0usize);
@@ -506,7 +481,7 @@ fn panoptic(a: &DemoArgs, options: EngineOptions) -> CliResult {
         render::skeleton(&mut img, &px, 1.0);
         tiles.push(render::crop_around(&img, &px, TILE));
     }
-    tiles.extend(volume_tiles(&rig, combine, &p, &views)?);
+    tiles.extend(volume_tiles(&p)?);
     let sheet = a.out.join("panoptic.png");
     save_png(&render::row(&tiles), &sheet)?;
     let mesh = p.mesh(0.5)?;

@@ -10,8 +10,8 @@
 //! Box sources ([`Boxes`]):
 //! - `locate`: the real pipeline; the engine finds the people in the mattes. The person
 //!   whose box centre is nearest the true pelvis (within 0.6 box edges, the data
-//!   engine's own rule) is scored; a frame without one is a miss, counted and left out
-//!   of the means.
+//!   engine's own rule: [`Engine::person_at`], [`pvhpose::front::FrontEnd::matching`]) is
+//!   scored; a frame without one is a miss, counted and left out of the means.
 //! - `truth`: the data engine's box centre (`Sample::center`, the one the written split's
 //!   input was built on) is given as the frame's subject, so the engine's PVH is the
 //!   written input (before its 8-bit storage) and the numbers are comparable with
@@ -20,7 +20,8 @@
 //! Measures (see [`crate::metrics`]): MPJPE over the 26 joints and the Human3.6M 17
 //! ([`pvhpose::skeleton::H36M17`]), raw and LSTM-smoothed, overall and per action
 //! (`dataset:action` of the clip); PA-MPJPE; PCK at 50 / 100 / 150 mm over the 26 joints;
-//! volume MSE of the network's output and of the tricubic up-sampled input PVH (Keys
+//! volume MSE of the network's output and of the tricubic up-sampled input PVH (the
+//! engine's own, [`pvhpose::Person::input`]; Keys
 //! a = -0.5, unclamped: [`pvhpose::resample`], the paper's baseline; for x1 the PVH
 //! itself) against the truth occupancy of the body on the engine's own output grid
 //! (rendered by the data engine), their ratio, and IoU at 0.5.
@@ -29,9 +30,8 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use ndarray::{ArrayView3, ArrayViewMut3};
+use ndarray::ArrayViewMut3;
 use pvhpose::engine::{Engine, EngineOptions, Frame, Models};
-use pvhpose::pvh::{Combine, PvhBuilder, PvhOptions};
 use pvhpose::resample::{self, OutputRange};
 use pvhpose::skeleton::Pose;
 use pvhpose::{BackendOptions, MatteView};
@@ -454,7 +454,6 @@ struct RowState {
     iou_tri: f64,
     secs: f64,
     truth: Vec<f32>,
-    input: Vec<f32>,
     tri: Vec<f32>,
     scratch: resample::Scratch,
 }
@@ -531,7 +530,6 @@ struct FrameCtx<'a> {
     views: &'a [MatteView<'a>],
     action: &'a str,
     seq_pos: Option<usize>,
-    edge: f64,
 }
 
 /// The posed body of a sample, made when first needed (for the truth volume).
@@ -568,7 +566,6 @@ fn process_frame(
     row: &mut RowState,
     ctx: &FrameCtx<'_>,
     body: &mut Body<'_>,
-    pvh: &PvhBuilder,
     with_lstm: bool,
 ) -> Result<()> {
     let s = ctx.sample;
@@ -582,22 +579,17 @@ fn process_frame(
         Boxes::Locate => Frame::new(ctx.views),
     };
     let t0 = Instant::now();
-    let people = row.engine.process(&frame).map_err(|e| e.to_string())?;
+    row.engine.process(&frame).map_err(|e| e.to_string())?;
     row.secs += t0.elapsed().as_secs_f64();
+    let people = row.engine.people();
     let pelvis = nalgebra::Point3::new(
         s.joints_world[0][0] as f64,
         s.joints_world[0][1] as f64,
         s.joints_world[0][2] as f64,
     );
-    let nearest = people
-        .iter()
-        .map(|p| ((p.grid.center() - pelvis).norm(), p))
-        .filter(|(d, _)| *d < 0.6 * ctx.edge)
-        .min_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, p)| p);
-    let person = match (row.boxes, nearest) {
-        (Boxes::Truth, _) => people.first(),
-        (Boxes::Locate, p) => p,
+    let person = match row.boxes {
+        Boxes::Truth => people.first(),
+        Boxes::Locate => row.engine.person_at(&pelvis),
     };
     let Some(person) = person else {
         row.missed += 1;
@@ -628,18 +620,14 @@ fn process_frame(
     }
 
     // Volumes, on the engine's own box: the truth occupancy, the network's output and
-    // the tricubic up-sampled PVH of the same box.
+    // the tricubic up-sampled input PVH the network read.
     let vg = person.volume_grid;
     let net = person.volume();
     row.truth.resize(vg.len(), 0.0);
     body.occupancy(&vg, &mut row.truth)?;
-    let grid = person.grid;
-    row.input.resize(grid.len(), 0.0);
-    pvh.build_into(&grid, ctx.views, &mut row.input)
-        .map_err(|e| e.to_string())?;
-    let (n, m) = (grid.res(), vg.res());
+    let m = vg.res();
     row.tri.resize(vg.len(), 0.0);
-    let input = ArrayView3::from_shape((n, n, n), &row.input[..]).map_err(|e| e.to_string())?;
+    let input = person.input_view().map_err(|e| e.to_string())?;
     let mut out =
         ArrayViewMut3::from_shape((m, m, m), &mut row.tri[..]).map_err(|e| e.to_string())?;
     resample::upsample_into(
@@ -747,23 +735,11 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                     iou_tri: 0.0,
                     secs: 0.0,
                     truth: Vec::new(),
-                    input: Vec::new(),
                     tri: Vec::new(),
                     scratch: resample::Scratch::new(),
                 });
             }
         }
-        // The engine's PVH options (EngineOptions::default), for the tricubic baseline's
-        // input on each engine's box.
-        let pvh = PvhBuilder::new(
-            gen.rig(),
-            PvhOptions {
-                combine: Combine::Robust { tolerate: 1 },
-                min_views: 2.min(gen.rig().len()),
-                threads: 1,
-            },
-        )
-        .map_err(|e| e.to_string())?;
         let mut not_located = 0;
         let mut render_secs = 0.0;
         const CHUNK: usize = 20;
@@ -794,7 +770,6 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                     views: &views,
                     action,
                     seq_pos: sr.sequence.map(|l| i % l),
-                    edge,
                 };
                 let mut body = Body {
                     gen: &gen,
@@ -802,7 +777,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                     posed: None,
                 };
                 for st in states.iter_mut() {
-                    process_frame(st, &ctx, &mut body, &pvh, with_lstm)?;
+                    process_frame(st, &ctx, &mut body, with_lstm)?;
                 }
                 done += 1;
                 progress(done, total);

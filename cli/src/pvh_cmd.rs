@@ -8,7 +8,7 @@ use nalgebra::Point3;
 use pvhpose::background::{BackgroundOptions, BackgroundSubtractor, CleanPlate, RgbImage};
 use pvhpose::locate::{LocateOptions, Locator};
 use pvhpose::pvh::{Combine, PvhBuilder, PvhOptions};
-use pvhpose::{Camera, Grid, Matte, MatteView, Rig, UpAxis, Volume};
+use pvhpose::{Camera, Grid, Matte, MatteView, Rig, Volume};
 
 use crate::calib_cmd::LoadArgs;
 use crate::{images, render, CliResult};
@@ -104,10 +104,10 @@ impl Owned {
     }
 }
 
-/// Mattes for the cameras that have files, and the rig of those cameras (each camera
-/// resized to its file's size when the files are scaled copies).
+/// Mattes for the cameras that have files, and the rig of those cameras (fitted to the
+/// files' sizes: [`Rig::fit_to_images`]).
 pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Owned>)> {
-    let mut cams: Vec<Camera> = Vec::new();
+    let mut files: Vec<ImageFile> = Vec::new();
     let mut mattes = Vec::new();
     if let Some(dir) = &args.mattes {
         for cam in rig.cameras() {
@@ -115,9 +115,8 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Owned>)> {
                 continue;
             };
             let g = images::grey(&path)?;
-            let cam = fit_camera(cam, g.width(), g.height(), &path)?;
+            files.push(ImageFile::new(cam, g.width(), g.height(), path));
             mattes.push(Owned::Grey(g));
-            cams.push(cam);
         }
     } else if let (Some(idir), Some(bdir)) = (&args.images, &args.background) {
         let mut sub = BackgroundSubtractor::new(BackgroundOptions::default())?;
@@ -142,7 +141,7 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Owned>)> {
                 &plate,
                 RgbImage::packed(img.as_raw(), img.width(), img.height()),
             )?;
-            cams.push(fit_camera(cam, img.width(), img.height(), &ipath)?);
+            files.push(ImageFile::new(cam, img.width(), img.height(), ipath));
             mattes.push(Owned::Soft(m));
         }
     } else {
@@ -150,7 +149,7 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Owned>)> {
             .to_string()
             .into());
     }
-    if cams.is_empty() {
+    if files.is_empty() {
         return Err(format!(
             "no camera of the rig ({}) has a file named `{}` with an image extension",
             rig.names().join(", "),
@@ -158,31 +157,47 @@ pub fn load_mattes(rig: &Rig, args: &PvhArgs) -> CliResult<(Rig, Vec<Owned>)> {
         )
         .into());
     }
-    let mut used = Rig::new(cams, UpAxis::Declared(rig.up()))?;
-    if let Some(v) = rig.declared_capture_volume() {
-        used = used.with_capture_volume(v)?;
-    }
-    Ok((used, mattes))
+    Ok((fit_rig(rig, &files)?, mattes))
 }
 
-/// The camera for an image of `w x h`: itself, or resized if the image is a scaled copy.
-pub fn fit_camera(cam: &Camera, w: u32, h: u32, path: &Path) -> CliResult<Camera> {
-    if (w, h) == (cam.width(), cam.height()) {
-        return Ok(cam.clone());
+/// One camera's image file as read: its size and where it came from.
+pub struct ImageFile {
+    camera: String,
+    width: u32,
+    height: u32,
+    path: PathBuf,
+}
+
+impl ImageFile {
+    pub fn new(camera: &Camera, width: u32, height: u32, path: PathBuf) -> ImageFile {
+        ImageFile {
+            camera: camera.name().to_string(),
+            width,
+            height,
+            path,
+        }
     }
-    let sx = w as f64 / cam.width() as f64;
-    let sy = h as f64 / cam.height() as f64;
-    if (sx - sy).abs() > 0.01 * sx.max(sy) {
-        return Err(format!(
-            "{} is {w}x{h} but camera `{}` is {}x{}: not a scaled copy (aspect differs)",
-            path.display(),
-            cam.name(),
-            cam.width(),
-            cam.height()
-        )
-        .into());
-    }
-    Ok(cam.resized_to(w, h)?)
+}
+
+/// `rig` fitted to the files ([`Rig::fit_to_images`]: the cameras that have one, each
+/// resized to its file when that is a scaled copy); a refused size names the file.
+pub fn fit_rig(rig: &Rig, files: &[ImageFile]) -> CliResult<Rig> {
+    let sizes: Vec<(&str, u32, u32)> = files
+        .iter()
+        .map(|f| (f.camera.as_str(), f.width, f.height))
+        .collect();
+    rig.fit_to_images(&sizes).map_err(|e| {
+        let file = match &e {
+            pvhpose::Error::InvalidImage { camera, .. } => {
+                files.iter().find(|f| &f.camera == camera)
+            }
+            _ => None,
+        };
+        match file {
+            Some(f) => format!("{}: {e}", f.path.display()).into(),
+            None => e.into(),
+        }
+    })
 }
 
 pub fn run(args: PvhArgs) -> CliResult {

@@ -7,10 +7,10 @@
 //! training data's 0.25) with its realistic faults, 8 consecutive frames at 30 fps, played
 //! in a loop, quantised to u8 (what a camera pipeline hands over; 16.6 MB a frame).
 //!
-//! The engine's first two stages are also timed alone on the same frames (`stages_ring8_8xHD`):
-//! the subject search with the engine's settings (robust, one view tolerated, 32^3
-//! refinement), without the refinement, and with the plain product; and the 32^3 PVH of the
-//! found box.
+//! The engine's first two stages (its [`FrontEnd`]) are also timed alone on the same
+//! frames (`stages_ring8_8xHD`): the subject search with the engine's settings (robust, one
+//! view tolerated, 32^3 refinement), without the refinement, and with the plain product; and
+//! the 32^3 PVH of the found box.
 //!
 //! ```text
 //! ORT_DYLIB_PATH=/path/to/libonnxruntime.so.1.31.1 cargo bench -p pvhpose --features ort --bench engine
@@ -22,8 +22,9 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use pvhpose::backend::{BackendKind, BackendOptions};
 use pvhpose::engine::{Engine, EngineOptions, Frame};
-use pvhpose::locate::{LocateOptions, Locator};
-use pvhpose::pvh::{Combine, PvhBuilder, PvhOptions};
+use pvhpose::front::{FrontEnd, FrontOptions};
+use pvhpose::locate::LocateOptions;
+use pvhpose::pvh::Combine;
 use pvhpose::{Grid, MatteView, Rig};
 use pvhpose_synth::dataset;
 use pvhpose_synth::library::Split;
@@ -149,7 +150,8 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-/// The subject search and the 32^3 PVH alone, with the engine's options and variations.
+/// The subject search and the 32^3 PVH alone (the engine's front half,
+/// [`FrontEnd`]), with the engine's options and variations.
 fn stages(c: &mut Criterion, rig: &Rig, views: &[Vec<MatteView<'_>>]) {
     let mut group = c.benchmark_group("stages_ring8_8xHD");
     group
@@ -162,15 +164,16 @@ fn stages(c: &mut Criterion, rig: &Rig, views: &[Vec<MatteView<'_>>]) {
             Ok(p) => p,
             Err(e) => panic!("pool: {e}"),
         };
-        let builder = |combine| {
-            let opts = PvhOptions {
+        let front = |combine, locate| {
+            let opts = FrontOptions {
                 combine,
-                min_views: 2,
+                locate,
                 threads,
+                ..engine.front()
             };
-            match PvhBuilder::new(rig, opts) {
-                Ok(b) => b,
-                Err(e) => panic!("pvh builder: {e}"),
+            match FrontEnd::new(rig, opts) {
+                Ok(f) => f,
+                Err(e) => panic!("front end: {e}"),
             }
         };
         let variants = [
@@ -185,18 +188,14 @@ fn stages(c: &mut Criterion, rig: &Rig, views: &[Vec<MatteView<'_>>]) {
             ),
             ("locate_product_refine32", Combine::Product, engine.locate),
         ];
-        let mut found = Vec::with_capacity(8);
         for (tag, combine, locate) in variants {
-            let mut loc = match Locator::new(rig, builder(combine), locate) {
-                Ok(l) => l,
-                Err(e) => panic!("locator: {e}"),
-            };
+            let mut f = front(combine, locate);
             let mut i = 0;
             group.bench_function(format!("{tag}_{threads}t"), |b| {
                 b.iter(|| {
                     let v = &views[i % FRAMES];
                     i += 1;
-                    match pool.install(|| loc.find(v, &mut found)) {
+                    match pool.install(|| f.find(v).map(|p| p.len())) {
                         Ok(n) => n,
                         Err(e) => panic!("locate: {e}"),
                     }
@@ -204,31 +203,27 @@ fn stages(c: &mut Criterion, rig: &Rig, views: &[Vec<MatteView<'_>>]) {
             });
         }
         // The engine's PVH stage: the 32^3 robust hull of the found box.
-        let mut loc = match Locator::new(rig, builder(engine.combine), engine.locate) {
-            Ok(l) => l,
-            Err(e) => panic!("locator: {e}"),
-        };
+        let mut f = front(engine.combine, engine.locate);
         let grids: Vec<Grid> = views
             .iter()
             .map(|v| {
-                let center = match loc.find(v, &mut found) {
-                    Ok(_) => found.first().map_or(rig.look_at_point(), |s| s.center),
+                let center = match f.find(v) {
+                    Ok(found) => found.first().map_or(rig.look_at_point(), |s| s.center),
                     Err(e) => panic!("locate: {e}"),
                 };
-                match Grid::for_rig(rig, center, engine.locate.box_edge, 32) {
+                match f.grid(center) {
                     Ok(g) => g,
                     Err(e) => panic!("grid: {e}"),
                 }
             })
             .collect();
-        let pvh = builder(engine.combine);
         let mut out = vec![0.0f32; 32 * 32 * 32];
         let mut i = 0;
         group.bench_function(format!("pvh_robust1_32^3_{threads}t"), |b| {
             b.iter(|| {
                 let k = i % FRAMES;
                 i += 1;
-                match pool.install(|| pvh.build_into(&grids[k], &views[k], &mut out)) {
+                match pool.install(|| f.build_input(&grids[k], &views[k], &mut out)) {
                     Ok(()) => out[0],
                     Err(e) => panic!("pvh: {e}"),
                 }

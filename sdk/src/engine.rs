@@ -7,6 +7,9 @@
 //!        ─> pose (box frame -> world) + volume (32n)^3 ─> track ─> LSTM over 5 poses
 //! ```
 //!
+//! The first two steps are the [`FrontEnd`]'s (as the data engine made the training
+//! inputs); each person's input PVH stays readable through [`Person::input`].
+//!
 //! Everything a frame needs is allocated in [`Engine::new`]; in the steady state a frame
 //! allocates nothing on the heap on the matte path with the default native backend
 //! (`tests/engine_alloc.rs` counts every thread's allocations over 130 frames at each
@@ -32,11 +35,12 @@ use nalgebra::{Point3, Vector3};
 use crate::backend::{self, BackendOptions, Network};
 use crate::background::{BackgroundOptions, BackgroundSubtractor, CleanPlate, RgbImage};
 use crate::error::{Error, Result};
+use crate::front::{FrontEnd, FrontOptions};
 use crate::grid::Grid;
-use crate::locate::{LocateOptions, Locator, Subject};
+use crate::locate::LocateOptions;
 use crate::matte::MatteView;
 use crate::model::ModelInfo;
-use crate::pvh::{Combine, PvhBuilder, PvhOptions};
+use crate::pvh::Combine;
 use crate::rig::Rig;
 use crate::skeleton::{Pose, NUM_JOINTS};
 use crate::track::{Tracker, HISTORY};
@@ -95,17 +99,30 @@ pub struct EngineOptions {
 
 impl Default for EngineOptions {
     fn default() -> Self {
+        let front = FrontOptions::default();
         EngineOptions {
             scale: 2,
             models: Models::Bundled,
             backend: BackendOptions::default(),
             smoothing: true,
-            threads: 2,
-            combine: Combine::Robust { tolerate: 1 },
-            locate: LocateOptions::default(),
+            threads: front.threads,
+            combine: front.combine,
+            locate: front.locate,
             max_people: 4,
             track_radius: 0.5,
             background: BackgroundOptions::default(),
+        }
+    }
+}
+
+impl EngineOptions {
+    /// The front half's settings: the PVH, the subject search and the networks' 32^3 box.
+    pub fn front(&self) -> FrontOptions {
+        FrontOptions {
+            combine: self.combine,
+            locate: self.locate,
+            input_res: INPUT_RES,
+            threads: self.threads,
         }
     }
 }
@@ -156,10 +173,29 @@ pub struct Person {
     pub grid: Grid,
     /// The volume's grid: the same box at (32 x scale)^3.
     pub volume_grid: Grid,
+    input: Vec<f32>,
     volume: Vec<f32>,
 }
 
 impl Person {
+    /// The input PVH the network read, occupancy in `[0, 1]` on [`Person::grid`],
+    /// `[k][j][i]` (z slowest): built by the engine's [`FrontEnd`], so nobody need build
+    /// it again (for a picture, a baseline or a check).
+    pub fn input(&self) -> &[f32] {
+        &self.input
+    }
+
+    /// The input PVH as a 3-D view `[k][j][i]`.
+    pub fn input_view(&self) -> Result<ndarray::ArrayView3<'_, f32>> {
+        let n = self.grid.res();
+        ndarray::ArrayView3::from_shape((n, n, n), &self.input).map_err(|e| {
+            Error::InvalidGrid(format!(
+                "input of {} values for {n}^3: {e}",
+                self.input.len()
+            ))
+        })
+    }
+
     /// Occupancy in `[0, 1]` on [`Person::volume_grid`], `[k][j][i]` (z slowest).
     pub fn volume(&self) -> &[f32] {
         &self.volume
@@ -194,16 +230,12 @@ pub struct Engine {
     opts: EngineOptions,
     /// Keeps the PVH's thread team alive (the builders hold it too).
     _team: Arc<Workers>,
-    pvh: PvhBuilder,
-    locator: Locator,
+    front: FrontEnd,
     net: Box<dyn Network>,
     lstm: Option<Box<dyn Network>>,
     info: ModelInfo,
     pose_scale: f64,
-    edge: f64,
-    found: Vec<Subject>,
     centers: Vec<Point3<f64>>,
-    input: Vec<f32>,
     pose_out: Vec<f32>,
     lstm_in: Vec<f32>,
     lstm_out: Vec<f32>,
@@ -262,22 +294,12 @@ impl Engine {
             Workers::new(o.threads)
                 .map_err(|e| Error::arg("threads", format!("cannot start the threads: {e}")))?,
         );
-        let pvh = PvhBuilder::new(
-            rig,
-            PvhOptions {
-                combine: o.combine,
-                min_views: 2.min(rig.len()),
-                threads: o.threads,
-            },
-        )?
-        .with_team(Arc::clone(&team));
-        let locator = Locator::new(rig, pvh.clone(), o.locate)?;
-        let edge = o.locate.box_edge;
+        let front = FrontEnd::on_team(rig, o.front(), Arc::clone(&team))?;
         let out_res = INPUT_RES * o.scale;
         // Person slots are allocated here, once, so that a frame allocates nothing. A slot
         // is only visible through `people()[..count]` after `run_person` has written its
-        // grid, pose and volume; until then it holds the rig's centre box and zeros.
-        let unused = Grid::for_rig(rig, rig.look_at_point(), edge, INPUT_RES)?;
+        // grid, input, pose and volume; until then it holds the rig's centre box and zeros.
+        let unused = front.grid(rig.look_at_point())?;
         let people = (0..o.max_people)
             .map(|_| {
                 Ok(Person {
@@ -288,6 +310,7 @@ impl Engine {
                     joints_smoothed: None,
                     grid: unused,
                     volume_grid: unused.with_res(out_res)?,
+                    input: vec![0.0; INPUT_RES.pow(3)],
                     volume: vec![0.0; out_res.pow(3)],
                 })
             })
@@ -302,14 +325,10 @@ impl Engine {
             pose_scale: info.pose_scale_m() as f64,
             info,
             _team: team,
-            pvh,
-            locator,
+            front,
             net,
             lstm,
-            edge,
-            found: Vec::with_capacity(64),
             centers: Vec::with_capacity(o.max_people),
-            input: vec![0.0; INPUT_RES.pow(3)],
             pose_out: vec![0.0; NUM_JOINTS * 3],
             lstm_in: vec![0.0; HISTORY * NUM_JOINTS * 3],
             lstm_out: vec![0.0; NUM_JOINTS * 3],
@@ -343,6 +362,16 @@ impl Engine {
         &self.people[..self.count]
     }
 
+    /// The person of the last successful frame at `point` (world metres; a track's or a
+    /// box's centre, say): the one whose box centre is nearest, if within
+    /// [`crate::front::MATCH_RADIUS_EDGES`] box edges ([`FrontEnd::matching`]).
+    pub fn person_at(&self, point: &Point3<f64>) -> Option<&Person> {
+        let people = self.people();
+        self.front
+            .matching(people.iter().map(|p| p.grid.center()), point)
+            .map(|i| &people[i])
+    }
+
     /// Where the time of the last successful [`Engine::process`] went (see [`Timings`]).
     pub fn timings(&self) -> Timings {
         self.clock.last
@@ -363,43 +392,19 @@ impl Engine {
     pub fn process(&mut self, frame: &Frame<'_>) -> Result<&[Person]> {
         self.clock.begin();
         self.count = 0;
-        self.pvh.check_mattes(frame.mattes)?;
+        self.front.check_mattes(frame.mattes)?;
         self.clock.lap(Stage::Pvh);
         self.centers.clear();
+        let max = self.opts.max_people;
         match frame.subjects {
             Some(list) => {
-                let vol = self.rig.capture_volume();
-                for (i, c) in list.iter().enumerate() {
-                    if !c.coords.iter().all(|v| v.is_finite()) {
-                        return Err(Error::arg(
-                            "subjects",
-                            format!("box centre {i} is not finite; expected world metres"),
-                        ));
-                    }
-                    if !vol.expanded(self.edge * 0.5).contains(c) {
-                        return Err(Error::arg(
-                            "subjects",
-                            format!(
-                                "box centre {i} at ({:.2}, {:.2}, {:.2}) m is outside the capture \
-                                 volume {vol}; expected a point within half a box of it",
-                                c.x, c.y, c.z
-                            ),
-                        ));
-                    }
-                    if self.centers.len() < self.opts.max_people {
-                        self.centers.push(*c);
-                    }
-                }
+                self.front.check_centers("subjects", list)?;
+                self.centers.extend(list.iter().take(max));
             }
             None => {
-                let (locator, found) = (&mut self.locator, &mut self.found);
-                locator.find(frame.mattes, found)?;
-                self.centers.extend(
-                    self.found
-                        .iter()
-                        .take(self.opts.max_people)
-                        .map(|s| s.center),
-                );
+                let found = self.front.find(frame.mattes)?;
+                self.centers
+                    .extend(found.iter().take(max).map(|s| s.center));
             }
         }
         self.clock.lap(Stage::Locate);
@@ -478,13 +483,12 @@ impl Engine {
 
     /// PVH and network for person slot `p` (box centre `self.centers[p]`).
     fn run_person(&mut self, p: usize, mattes: &[MatteView<'_>]) -> Result<()> {
-        let grid = Grid::for_rig(&self.rig, self.centers[p], self.edge, INPUT_RES)?;
-        let (pvh, input) = (&self.pvh, &mut self.input);
-        pvh.build_into(&grid, mattes, input)?;
-        self.clock.lap(Stage::Pvh);
+        let grid = self.front.grid(self.centers[p])?;
         let person = &mut self.people[p];
+        self.front.build_input(&grid, mattes, &mut person.input)?;
+        self.clock.lap(Stage::Pvh);
         self.net.run(
-            &self.input,
+            &person.input,
             &mut [&mut self.pose_out[..], &mut person.volume[..]],
         )?;
         for (j, out) in person.joints_raw.iter_mut().enumerate() {

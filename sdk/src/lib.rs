@@ -30,6 +30,8 @@ pub mod camera;
 pub mod engine;
 pub mod error;
 pub mod ffi;
+mod fit;
+pub mod front;
 pub mod grid;
 pub mod locate;
 pub mod matte;

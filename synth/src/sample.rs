@@ -7,10 +7,11 @@
 //! at 64^3 (and 128^3), and the joints in the box's frame.
 
 use nalgebra::{Point3, Rotation3, Vector3};
-use pvhpose::locate::{LocateOptions, Locator, Subject as Found};
-use pvhpose::pvh::{Combine, PvhBuilder, PvhOptions};
+use pvhpose::front::{FrontEnd, FrontOptions};
+use pvhpose::locate::LocateOptions;
+use pvhpose::pvh::Combine;
 use pvhpose::skeleton::{Joint, Pose, NUM_JOINTS};
-use pvhpose::{Grid, MatteView, Rig};
+use pvhpose::{MatteView, Rig};
 use rand::RngExt;
 
 use crate::body::{BodyModel, PosedBody};
@@ -129,7 +130,7 @@ impl Default for SampleConfig {
             faults: FaultProfile::realistic(),
             jitter: 0.05,
             placement_radius: 1.0,
-            combine: Combine::Robust { tolerate: 1 },
+            combine: FrontOptions::default().combine,
             sequence: None,
         }
     }
@@ -223,16 +224,14 @@ pub struct Generator {
     config: SampleConfig,
     split: Split,
     seed: u64,
-    pvh: PvhBuilder,
-    locator: Locator,
+    front: FrontEnd,
 }
 
 /// Per-worker buffers.
 pub struct Scratch {
-    locator: Locator,
+    front: FrontEnd,
     mattes: Vec<Vec<f32>>,
     fault_scratch: Vec<f32>,
-    found: Vec<Found>,
 }
 
 impl Generator {
@@ -278,20 +277,17 @@ impl Generator {
             .into_iter()
             .map(Subject::new)
             .collect::<Result<Vec<_>>>()?;
-        let pvh = PvhBuilder::new(
+        // The SDK's front half as the engine runs it, on this worker's thread.
+        let front = FrontEnd::new(
             &rig,
-            PvhOptions {
+            FrontOptions {
                 combine: config.combine,
-                min_views: 2.min(rig.len()),
+                locate: LocateOptions {
+                    box_edge: config.edge,
+                    ..Default::default()
+                },
+                input_res: config.input_res,
                 threads: 1,
-            },
-        )?;
-        let locator = Locator::new(
-            &rig,
-            pvh.clone(),
-            LocateOptions {
-                box_edge: config.edge,
-                ..Default::default()
             },
         )?;
         Ok(Generator {
@@ -303,8 +299,7 @@ impl Generator {
             config,
             split,
             seed,
-            pvh,
-            locator,
+            front,
         })
     }
 
@@ -331,7 +326,7 @@ impl Generator {
     /// Fresh per-worker buffers.
     pub fn scratch(&self) -> Scratch {
         Scratch {
-            locator: self.locator.clone(),
+            front: self.front.clone(),
             mattes: self
                 .rig
                 .cameras()
@@ -339,7 +334,6 @@ impl Generator {
                 .map(|c| vec![0.0; c.width() as usize * c.height() as usize])
                 .collect(),
             fault_scratch: Vec::new(),
-            found: Vec::with_capacity(8),
         }
     }
 
@@ -452,27 +446,22 @@ impl Generator {
             .zip(&scratch.mattes)
             .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize))
             .collect::<pvhpose::Result<_>>()?;
-        scratch.locator.find(&views, &mut scratch.found)?;
+        let found = scratch.front.find(&views)?;
         let pelvis = Point3::new(world[0][0] as f64, world[0][1] as f64, world[0][2] as f64);
-        let nearest = scratch
-            .found
-            .iter()
-            .min_by(|a, b| {
-                (a.center - pelvis)
-                    .norm()
-                    .total_cmp(&(b.center - pelvis).norm())
-            })
-            .filter(|s| (s.center - pelvis).norm() < 0.6 * self.config.edge);
+        let nearest = self
+            .front
+            .matching(found.iter().map(|s| s.center), &pelvis)
+            .map(|i| found[i].center);
         let (mut c, located) = match nearest {
-            Some(s) => (s.center, true),
+            Some(center) => (center, true),
             None => (body.bounds().center(), false),
         };
         for ax in 0..3 {
             c[ax] += rng.random_range(-1.0..=1.0) * self.config.jitter;
         }
-        let grid = Grid::for_rig(&self.rig, c, self.config.edge, self.config.input_res)?;
+        let grid = self.front.grid(c)?;
         let mut input = vec![0.0; grid.len()];
-        self.pvh.build_into(&grid, &views, &mut input)?;
+        self.front.build_input(&grid, &views, &mut input)?;
         let truth = self
             .config
             .truth_res
