@@ -29,6 +29,8 @@ pub mod calib;
 pub mod camera;
 pub mod engine;
 pub mod error;
+mod fit;
+pub mod front;
 pub mod grid;
 pub mod locate;
 pub mod matte;
