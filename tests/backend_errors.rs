@@ -28,7 +28,7 @@ fn source<'a>(bytes: &'a [u8], name: &'a str) -> ModelSource<'a> {
     ModelSource::Bytes { bytes, name }
 }
 
-/// The default backend (native), one thread: the checks below are made before any
+/// The default backend (for this CPU), one thread: the checks below are made before any
 /// backend sees the model, so they hold for all three.
 fn one_thread() -> BackendOptions {
     BackendOptions {

@@ -4,6 +4,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
+use pvhpose::backend::{BackendKind, BackendOptions};
 use pvhpose::engine::{Engine, EngineOptions, Frame};
 use pvhpose::MatteView;
 use pvhpose_synth::dataset;
@@ -45,8 +46,10 @@ static GLOBAL: Counting = Counting;
 /// PVH, for one, could allocate once every few dozen frames.
 const STEADY_FRAMES: usize = 130;
 
-/// The default engine (native backend, LSTM on, 2 threads), every thread of the process
-/// counted (the allocator is global): not one heap allocation per frame once warm.
+/// The default engine on the native backend (named: the default is tract on CPUs the
+/// native executor has no vector kernels for), LSTM on, 2 threads, every thread of the
+/// process counted (the allocator is global): not one heap allocation per frame once warm.
+/// Run with `PVHPOSE_KERNEL=portable` (or `avx2`) to count another set of kernels.
 #[test]
 fn a_steady_state_frame_allocates_nothing() {
     let rig = rigs::preset("ring8").unwrap();
@@ -76,6 +79,10 @@ fn a_steady_state_frame_allocates_nothing() {
     for scale in [1, 2, 4] {
         let opts = EngineOptions {
             scale,
+            backend: BackendOptions {
+                kind: BackendKind::Native,
+                ..BackendOptions::default()
+            },
             ..Default::default()
         };
         let mut engine = Engine::new(gen.rig(), opts).unwrap();

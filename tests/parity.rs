@@ -340,7 +340,9 @@ fn native_matches_pytorch_and_tract() {
             let mut native = load(b, BackendKind::Native, threads);
             assert_eq!(native.backend(), BackendKind::Native);
             let n = check_against_golden(native.as_mut(), &tag);
-            let who = format!("native ({threads} threads)");
+            // The kernels are the process's (`PVHPOSE_KERNEL` runs another set).
+            let isa = pvhpose::backend::Isa::selected().expect("the native network loaded");
+            let who = format!("native ({threads} threads, {isa} kernels)");
             assert_agree_with_tract(&tag, &who, native.info().pose_scale_m(), &n, &t);
         }
     }

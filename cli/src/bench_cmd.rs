@@ -100,16 +100,12 @@ enum MatteFormat {
     F32,
 }
 
-/// Multiply-adds of one autoencoder run, counted by `onnx/train/macs.py` over the shipped
-/// graphs (Conv and Gemm; onnx/README.md gives 0.460 G, 0.498 G, 0.489 G, two encoder passes each); the model files
-/// do not carry the count. The LSTM (about 1.2 M) is not included.
-fn autoencoder_macs(scale: usize) -> Option<u64> {
-    match scale {
-        1 => Some(459_515_904),
-        2 => Some(498_444_288),
-        4 => Some(488_712_192),
-        _ => None,
-    }
+/// Multiply-adds of one run of the bundled autoencoder at `scale` (Conv and Gemm; two
+/// encoder passes each), counted on its graph ([`backend::multiply_adds`]; the same as
+/// `onnx/train/macs.py`'s). The LSTM (about 1.2 M) is not included.
+fn autoencoder_macs(scale: usize) -> CliResult<u64> {
+    let b = pvhpose::bundled::expect_autoencoder(scale as u32)?;
+    Ok(backend::multiply_adds(b.source())?)
 }
 
 /// One configuration's result.
@@ -169,7 +165,7 @@ pub fn run(a: BenchArgs) -> CliResult {
             "--frames, --clip-frames and --rounds must be at least 1".into(),
         ));
     }
-    if let Some(s) = a.scales.iter().find(|s| autoencoder_macs(**s).is_none()) {
+    if let Some(s) = a.scales.iter().find(|s| ![1, 2, 4].contains(*s)) {
         return Err(CliError::Msg(format!("scale {s}; expected 1, 2 or 4")));
     }
     if let Some(t) = a.threads.iter().find(|t| **t == 0 || **t > 256) {
@@ -230,13 +226,24 @@ pub fn run(a: BenchArgs) -> CliResult {
             .to_owned()
     };
 
+    // The autoencoders' multiply-adds, counted on their graphs once.
+    let macs: Vec<(usize, u64)> = [1, 2, 4]
+        .into_iter()
+        .map(|s| Ok((s, autoencoder_macs(s)?)))
+        .collect::<CliResult<_>>()?;
+
     let load_before = loadavg();
     let mut rows: Vec<Row> = Vec::new();
     for round in 1..=a.rounds {
         for &scale in &a.scales {
             for &kind in &kinds {
                 for &threads in &a.threads {
-                    let row = run_config(&a, &rig, &views, scale, kind, threads, clear_refs)?;
+                    let mut row = run_config(&a, &rig, &views, scale, kind, threads, clear_refs)?;
+                    let m = macs.iter().find(|(s, _)| *s == scale).map(|(_, m)| *m);
+                    // People per frame over network seconds per frame: runs per second.
+                    row.gmacs_per_s = m
+                        .filter(|_| row.ms_network > 0.0)
+                        .map(|m| m as f64 * row.people / (row.ms_network / 1e3) / 1e9);
                     println!("round {round}: {}", line(&row));
                     keep_fastest(&mut rows, row, round);
                 }
@@ -263,7 +270,7 @@ pub fn run(a: BenchArgs) -> CliResult {
         load_after: loadavg(),
         rows,
     };
-    let md = markdown(&report, &a);
+    let md = markdown(&report, &a, &macs);
     println!("\n{md}");
     std::fs::create_dir_all(&a.out)
         .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
@@ -440,9 +447,6 @@ fn run_config(
     totals.sort_by(f64::total_cmp);
     let n = a.frames as f64;
     let ms = |s: f64| s / n * 1e3;
-    let gmacs = autoencoder_macs(scale)
-        .filter(|_| sum.network > 0.0)
-        .map(|m| m as f64 * people as f64 / sum.network / 1e9);
     Ok(Row {
         scale,
         backend: kind.to_string(),
@@ -462,7 +466,8 @@ fn run_config(
         cpu_ms: cpu.map(|c| c / n * 1e3),
         peak_rss_mib: peak.map(|k| k as f64 / 1024.0),
         base_rss_mib: base.map(|k| k as f64 / 1024.0),
-        gmacs_per_s: gmacs,
+        // Filled in by the caller, which knows the model's multiply-adds.
+        gmacs_per_s: None,
     })
 }
 
@@ -517,7 +522,7 @@ fn pose_center(p: &pvhpose::skeleton::Pose) -> Point3<f64> {
     Point3::new(x / n, y / n, (lo + hi) / 2.0)
 }
 
-fn markdown(r: &Report, a: &BenchArgs) -> String {
+fn markdown(r: &Report, a: &BenchArgs, macs: &[(usize, u64)]) -> String {
     let mut s = String::new();
     let opt = |v: Option<f64>, p: usize| v.map_or("-".to_owned(), |v| format!("{v:.p$}"));
     s.push_str(&format!(
@@ -581,10 +586,15 @@ fn markdown(r: &Report, a: &BenchArgs) -> String {
         r.load_before, r.load_after
     ));
     s.push_str(&format!("Peak memory: {}.\n", r.peak_note));
-    s.push_str(
-        "GMAC/s: the autoencoder's multiply-adds (onnx/train/macs.py: x1 0.460 G, x2 0.498 G, \
-         x4 0.489 G) per second of its stage.\n",
-    );
+    let counts: Vec<String> = macs
+        .iter()
+        .map(|(scale, m)| format!("x{scale} {:.3} G", *m as f64 / 1e9))
+        .collect();
+    s.push_str(&format!(
+        "GMAC/s: the autoencoder's multiply-adds (counted on its graph: {}) per second of \
+         its stage.\n",
+        counts.join(", ")
+    ));
     if let Some(n) = &r.ort_note {
         s.push_str(&format!("\nonnxruntime not run: {n}\n"));
     }

@@ -21,18 +21,11 @@ use criterion::{criterion_group, Criterion, Throughput};
 use pvhpose::backend::{self, BackendKind, BackendOptions, Network};
 use pvhpose::bundled::{self, Bundled};
 
-/// Multiply-adds of one run, counted by `onnx/train/macs.py` over the shipped graphs (Conv
-/// and Gemm; onnx/README.md): x1 0.460 G, x2 0.498 G, x4 0.489 G (two encoder passes each). The model files do not
-/// carry the count. The LSTM's is 5 steps x (layer 1: 512 x (78 + 128), layer 2:
-/// 512 x (128 + 128)) + its 128 -> 78 output Gemm, by hand from the graph's weight shapes.
+/// Multiply-adds of one run (Conv, Gemm and LSTM), counted on the graph
+/// ([`backend::multiply_adds`]): x1 0.460 G, x2 0.498 G, x4 0.489 G (two encoder passes
+/// each), as `onnx/train/macs.py` counts them; the LSTM about 1.2 M.
 fn macs(b: &Bundled) -> u64 {
-    match b.scale {
-        Some(1) => 459_515_904,
-        Some(2) => 498_444_288,
-        Some(4) => 488_712_192,
-        Some(_) => 0,
-        None => 5 * (512 * (78 + 128) + 512 * (128 + 128)) + 128 * 78,
-    }
+    backend::multiply_adds(b.source()).unwrap_or_else(|e| panic!("{}: {e}", b.file))
 }
 
 /// A PVH-like input: a soft upright body-sized blob in the box, so that the activations

@@ -635,8 +635,10 @@ fn sum(v: &[f32]) -> f64 {
 }
 
 /// The matte of a whole frame into `out`; returns the sum of `out`. Sizes are checked
-/// by the caller. Uses AVX2 where the CPU has it (same results, bit for bit: only the
-/// vector width changes).
+/// by the caller. Compiled for AVX2 where the process's kernels are AVX2's or AVX-512's
+/// (the one choice of [`pvhpose_native::Isa::selected`], `PVHPOSE_KERNEL` included; an
+/// override this CPU cannot run falls back to the detected best, and the native backend
+/// reports it at load). Same results, bit for bit: only the vector width changes.
 fn run_frame(
     plate: &CleanPlate,
     image: &RgbImage<'_>,
@@ -646,9 +648,10 @@ fn run_frame(
 ) -> f64 {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above; that is the only
-            // requirement of `run_frame_avx2`.
+        use pvhpose_native::Isa;
+        if Isa::selected().unwrap_or_else(|_| Isa::detected()) >= Isa::Avx2 {
+            // SAFETY: the AVX2 and AVX-512 sets are only selected on a CPU that has AVX2
+            // (`Isa::check`); that is the only requirement of `run_frame_avx2`.
             return unsafe { run_frame_avx2(plate, image, p, s, out) };
         }
     }

@@ -90,7 +90,7 @@ pub enum Error {
     /// built into this library.
     #[error("{backend} backend, model {origin}: {problem}")]
     Backend {
-        /// `tract` or `ort`.
+        /// `tract`, `ort` or `native`.
         backend: &'static str,
         /// Where the model came from.
         origin: String,

@@ -1,10 +1,14 @@
 //! Running pvhpose's networks: one small trait, three backends.
 //!
-//! - [`BackendKind::Native`] (default): pvhpose's own executor ([`NativeNetwork`]), pure
-//!   Rust, always built in; every buffer is made at load, so a run allocates nothing. It
-//!   runs the ops pvhpose's networks are made of and refuses any other graph at load.
+//! - [`BackendKind::Native`]: pvhpose's own executor ([`NativeNetwork`], the
+//!   `pvhpose-native` crate), pure Rust, always built in; every buffer is made at load, so
+//!   a run allocates nothing. It runs the ops pvhpose's networks are made of and refuses
+//!   any other graph at load. The default where it has vector kernels for the CPU
+//!   (x86-64 with AVX2 + FMA or AVX-512; see [`BackendKind::for_this_cpu`]).
 //! - [`BackendKind::Tract`]: tract, pure Rust, always built in; any ONNX graph tract
 //!   supports (e.g. the paper profile's ConvTranspose), at the cost of fresh tensors per op.
+//!   The default elsewhere (e.g. aarch64, where tract has NEON kernels and the native
+//!   executor only its portable loops).
 //! - [`BackendKind::Ort`] (Cargo feature `ort`): onnxruntime, loaded at run time from a shared
 //!   library the integrator names ([`BackendOptions::ort_library`] or `ORT_DYLIB_PATH`), so
 //!   that nothing is downloaded at build time and nothing links to it. Faster on the
@@ -42,7 +46,7 @@ mod native;
 mod ort;
 mod tract;
 
-pub use self::native::NativeNetwork;
+pub use self::native::{Isa, NativeNetwork};
 #[cfg(feature = "ort")]
 pub use self::ort::OrtNetwork;
 pub use self::tract::TractNetwork;
@@ -69,8 +73,8 @@ pub trait Network: Send {
     fn run(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) -> Result<()>;
 }
 
-/// Which library runs the networks.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+/// Which library runs the networks. `Default` is [`BackendKind::for_this_cpu`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum BackendKind {
     /// tract: pure Rust, always available, runs any ONNX graph it supports.
     Tract,
@@ -78,14 +82,33 @@ pub enum BackendKind {
     Ort,
     /// pvhpose's own executor ([`NativeNetwork`]): pure Rust, nothing allocated per run,
     /// for the ops pvhpose's networks use (any other graph is refused at load). The
-    /// default: the fastest of the three on the shipped models (see the README's
-    /// measurements) and the only one with no heap allocation per frame.
-    #[default]
+    /// default on CPUs it has vector kernels for: there the fastest of the three on the
+    /// shipped models (see the README's measurements) and the only one with no heap
+    /// allocation per frame. Selectable on any CPU (its portable kernels run everywhere).
     Native,
 }
 
+impl Default for BackendKind {
+    fn default() -> Self {
+        BackendKind::for_this_cpu()
+    }
+}
+
 impl BackendKind {
-    /// `tract` or `ort`.
+    /// The default backend for the CPU this runs on, the one source of that default (the
+    /// engine's and the C ABI's): [`BackendKind::Native`] where it has vector kernels for
+    /// the CPU ([`Isa::detected`] is AVX2 + FMA or AVX-512), else [`BackendKind::Tract`],
+    /// whose own kernels (NEON on aarch64, ...) beat the native executor's portable loops.
+    /// `PVHPOSE_KERNEL` does not change it: that chooses among the native kernels.
+    pub fn for_this_cpu() -> BackendKind {
+        if Isa::detected().is_vector() {
+            BackendKind::Native
+        } else {
+            BackendKind::Tract
+        }
+    }
+
+    /// `tract`, `ort` or `native`.
     pub fn as_str(self) -> &'static str {
         match self {
             BackendKind::Tract => "tract",
@@ -104,7 +127,7 @@ impl std::fmt::Display for BackendKind {
 /// How to load a network.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct BackendOptions {
-    /// Which backend.
+    /// Which backend (default: [`BackendKind::for_this_cpu`]).
     pub kind: BackendKind,
     /// Threads for one network's run (tract: its matrix products; onnxruntime: intra-op
     /// threads, with one inter-op thread). 0 means one per available core.
@@ -161,14 +184,8 @@ pub fn load<'a>(
     source: impl Into<ModelSource<'a>>,
     options: &BackendOptions,
 ) -> Result<Box<dyn Network>> {
-    let owned;
-    let (bytes, origin): (&[u8], String) = match source.into() {
-        ModelSource::Path(p) => {
-            owned = std::fs::read(p).map_err(|e| Error::io(p, e))?;
-            (owned.as_slice(), p.display().to_string())
-        }
-        ModelSource::Bytes { bytes, name } => (bytes, name.to_owned()),
-    };
+    let (bytes, origin) = read(source.into())?;
+    let bytes = &bytes[..];
     let threads = resolve_threads(options.threads)?;
     let (info, proto) = model::decode(bytes, &origin)?;
     match options.kind {
@@ -192,6 +209,30 @@ pub fn load<'a>(
                       `--features ort`, or use BackendKind::Tract"
                 .into(),
         }),
+    }
+}
+
+/// Multiply-adds of one run of a model (its convolutions, fully connected layers and
+/// LSTMs, counted on the graph as the native executor plans it; the model files do not
+/// carry the count): what `pvhpose bench` and the benches divide by a run's time.
+///
+/// Errors: as [`load`]'s for reading and validating the model, and [`Error::Backend`] for
+/// a graph the native executor does not run (the count is its plan's).
+pub fn multiply_adds<'a>(source: impl Into<ModelSource<'a>>) -> Result<u64> {
+    let (bytes, origin) = read(source.into())?;
+    let bytes = &bytes[..];
+    let (info, proto) = model::decode(bytes, &origin)?;
+    native::multiply_adds(&info, &proto)
+}
+
+/// A model's bytes (read from its file, or borrowed) and what to call it in messages.
+fn read(source: ModelSource<'_>) -> Result<(std::borrow::Cow<'_, [u8]>, String)> {
+    match source {
+        ModelSource::Path(p) => {
+            let bytes = std::fs::read(p).map_err(|e| Error::io(p, e))?;
+            Ok((bytes.into(), p.display().to_string()))
+        }
+        ModelSource::Bytes { bytes, name } => Ok((bytes.into(), name.to_owned())),
     }
 }
 
@@ -273,4 +314,28 @@ pub(crate) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
         .map(|s| (*s).to_owned())
         .or_else(|| p.downcast_ref::<String>().cloned())
         .unwrap_or_else(|| "(no message)".to_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_backend_is_native_only_where_it_has_vector_kernels() {
+        let want = if Isa::detected().is_vector() {
+            BackendKind::Native
+        } else {
+            BackendKind::Tract
+        };
+        assert_eq!(BackendKind::default(), want);
+        assert_eq!(BackendOptions::default().kind, want);
+        #[cfg(target_arch = "x86_64")]
+        assert_eq!(
+            want == BackendKind::Native,
+            std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+        );
+        #[cfg(not(target_arch = "x86_64"))]
+        assert_eq!(want, BackendKind::Tract);
+    }
 }

@@ -12,13 +12,11 @@
 //! channels. Positions that fall in the padding are computed and dropped when the tile
 //! grid is copied to the dense output (bias added in the accumulator, Relu in the copy).
 
+use crate::kernels::{ConvTile, Kernels, Tile};
 use crate::workers::Workers;
 
-/// The lane count of the tile's vectors (one AVX register of f32).
-const LANES: usize = 8;
-
 /// One convolution layer: shapes, weights re-laid for the tile kernel, and its kernel.
-pub(super) struct Conv3d {
+pub(crate) struct Conv3d {
     cin: usize,
     cout: usize,
     /// Output channels per tile (the weights are padded with zeros to a multiple).
@@ -43,7 +41,7 @@ pub(super) struct Conv3d {
     /// Per output channel, padded to `blocks * ob`.
     bias: Vec<f32>,
     relu: bool,
-    kernel: Kernel,
+    kernel: ConvTile,
 }
 
 impl std::fmt::Debug for Conv3d {
@@ -60,46 +58,12 @@ impl std::fmt::Debug for Conv3d {
     }
 }
 
-/// What a tile kernel reads and writes: raw pointers into buffers the layer sized.
-struct Tile {
-    input: *const f32,
-    weights: *const f32,
-    bias: *const f32,
-    grid: *mut f32,
-    tap_off: *const usize,
-    taps: usize,
-    cin: usize,
-    chan_stride: usize,
-    q_round: usize,
-}
-
-// SAFETY: a Tile is shared by the workers of one layer's run; each task writes a disjoint
-// part of `grid` (its block's channels x its positions) and only reads the rest.
-unsafe impl Sync for Tile {}
-
-type KernelFn = unsafe fn(&Tile, usize, usize);
-
-#[derive(Clone, Copy)]
-struct Kernel(KernelFn);
-
 impl Conv3d {
     /// `in_shape` `[1, cin, d, h, w]`, weights `[cout, cin, k, k, k]` (any k per axis),
-    /// `pads` ONNX order (begins then ends; empty = 0), `strides` (empty = 1).
-    pub(super) fn new(
-        in_shape: &[usize],
-        w_shape: &[usize],
-        w: &[f32],
-        bias: Option<&[f32]>,
-        strides: &[i64],
-        pads: &[i64],
-        relu: bool,
-    ) -> Result<Conv3d, String> {
-        Conv3d::with_isa(in_shape, w_shape, w, bias, strides, pads, relu, Isa::best())
-    }
-
-    /// As [`Conv3d::new`] with the tile kernel for `isa` (tests compare them all).
+    /// `pads` ONNX order (begins then ends; empty = 0), `strides` (empty = 1); the tile
+    /// kernel from `kernels`.
     #[allow(clippy::too_many_arguments)]
-    fn with_isa(
+    pub(crate) fn new(
         in_shape: &[usize],
         w_shape: &[usize],
         w: &[f32],
@@ -107,7 +71,7 @@ impl Conv3d {
         strides: &[i64],
         pads: &[i64],
         relu: bool,
-        isa: Isa,
+        kernels: &Kernels,
     ) -> Result<Conv3d, String> {
         if in_shape.len() != 5 || in_shape[0] != 1 {
             return Err(format!(
@@ -181,7 +145,8 @@ impl Conv3d {
         if w.len() != cout * cin * taps {
             return Err(format!("{} weights for shape {w_shape:?}", w.len()));
         }
-        let (kernel, ob, tile) = isa.kernel(cout);
+        let kernel = kernels.conv_tile(cout);
+        let (ob, tile) = (kernel.channels, kernel.positions);
         let blocks = cout.div_ceil(ob);
         let q_len = (out_dims[0] - 1) * plane + (out_dims[1] - 1) * grid_dims[2] + out_dims[2];
         let q_round = q_len.div_ceil(tile) * tile;
@@ -222,7 +187,7 @@ impl Conv3d {
         })
     }
 
-    pub(super) fn output_shape(&self) -> Vec<usize> {
+    pub(crate) fn output_shape(&self) -> Vec<usize> {
         vec![
             1,
             self.cout,
@@ -232,8 +197,13 @@ impl Conv3d {
         ]
     }
 
+    /// Multiply-adds of one run: every output value reads `cin` x taps weights.
+    pub(crate) fn multiply_adds(&self) -> u64 {
+        (self.output_len() * self.cin * self.tap_off.len()) as u64
+    }
+
     /// Scratch this layer needs: (packed input, tile grid), in f32s.
-    pub(super) fn scratch(&self) -> (usize, usize) {
+    pub(crate) fn scratch(&self) -> (usize, usize) {
         (
             self.cin * self.chan_stride,
             self.blocks * self.ob * self.q_round,
@@ -249,7 +219,7 @@ impl Conv3d {
     }
 
     /// `output = conv(input)`; `packed` and `grid` are scratch of at least [`Self::scratch`].
-    pub(super) fn run(
+    pub(crate) fn run(
         &self,
         input: &[f32],
         output: &mut [f32],
@@ -283,7 +253,7 @@ impl Conv3d {
         // Tasks of several tiles each, enough of them to balance two or more workers.
         let chunk = per_block.div_ceil(16).max(1);
         let chunks = per_block.div_ceil(chunk);
-        let kernel = self.kernel.0;
+        let kernel = self.kernel.kernel;
         workers.run(self.blocks * chunks, &|task| {
             let (blk, c) = (task / chunks, task % chunks);
             let end = ((c + 1) * chunk).min(per_block);
@@ -349,214 +319,12 @@ impl Conv3d {
     }
 }
 
-/// Which tile kernel: chosen once at load from what the CPU has.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Isa {
-    Portable,
-    #[cfg(target_arch = "x86_64")]
-    Avx2,
-    #[cfg(target_arch = "x86_64")]
-    Avx512,
-}
-
-impl Isa {
-    fn best() -> Isa {
-        Isa::available().last().copied().unwrap_or(Isa::Portable)
-    }
-
-    /// Every kernel this CPU can run, slowest first.
-    fn available() -> Vec<Isa> {
-        #[allow(unused_mut)]
-        let mut v = vec![Isa::Portable];
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::is_x86_feature_detected as has;
-            if has!("avx2") && has!("fma") {
-                v.push(Isa::Avx2);
-            }
-            if has!("avx512f") {
-                v.push(Isa::Avx512);
-            }
-        }
-        v
-    }
-
-    /// The kernel for `cout` output channels: (kernel, channels per tile, positions per
-    /// tile). Tiles hold about 12 accumulators of the 16 AVX registers, 24 of the 32
-    /// AVX-512 ones; the channel count is picked to waste the fewest padded channels.
-    fn kernel(self, cout: usize) -> (Kernel, usize, usize) {
-        let ob = match cout {
-            1..=3 => cout,
-            c if c % 4 == 0 => 4,
-            c if c % 3 == 0 => 3,
-            c if c % 2 == 0 => 2,
-            _ => 4,
-        };
-        match self {
-            Isa::Portable => {
-                let (k, xb): (KernelFn, usize) = match ob {
-                    1 => (portable_tile::<1, 8>, 8),
-                    2 => (portable_tile::<2, 6>, 6),
-                    3 => (portable_tile::<3, 4>, 4),
-                    _ => (portable_tile::<4, 3>, 3),
-                };
-                (Kernel(k), ob, xb * LANES)
-            }
-            #[cfg(target_arch = "x86_64")]
-            Isa::Avx2 => {
-                let (k, xb): (KernelFn, usize) = match ob {
-                    1 => (avx2::tile::<1, 8>, 8),
-                    2 => (avx2::tile::<2, 6>, 6),
-                    3 => (avx2::tile::<3, 4>, 4),
-                    _ => (avx2::tile::<4, 3>, 3),
-                };
-                (Kernel(k), ob, xb * avx2::LANES)
-            }
-            #[cfg(target_arch = "x86_64")]
-            Isa::Avx512 => {
-                let (k, xb): (KernelFn, usize) = match ob {
-                    1 => (avx512::tile::<1, 12>, 12),
-                    2 => (avx512::tile::<2, 10>, 10),
-                    3 => (avx512::tile::<3, 8>, 8),
-                    _ => (avx512::tile::<4, 6>, 6),
-                };
-                (Kernel(k), ob, xb * avx512::LANES)
-            }
-        }
-    }
-}
-
-/// The tile kernel in plain Rust (any CPU; what the AVX2 one must agree with).
-///
-/// # Safety
-/// `a`'s pointers must cover block `blk`'s weights and bias, `cin` channels of the packed
-/// input up to `q0 + XB * LANES` past every tap offset, and the block's grid rows.
-#[allow(clippy::needless_range_loop)] // the register tile reads clearest indexed
-unsafe fn portable_tile<const OB: usize, const XB: usize>(a: &Tile, blk: usize, q0: usize) {
-    let mut acc = [[[0.0f32; LANES]; XB]; OB];
-    for (o, acc_o) in acc.iter_mut().enumerate() {
-        let b = unsafe { *a.bias.add(blk * OB + o) };
-        for v in acc_o.iter_mut() {
-            *v = [b; LANES];
-        }
-    }
-    let mut w = unsafe { a.weights.add(blk * a.cin * a.taps * OB) };
-    for ic in 0..a.cin {
-        let base = unsafe { a.input.add(ic * a.chan_stride + q0) };
-        for t in 0..a.taps {
-            let src = unsafe { base.add(*a.tap_off.add(t)) };
-            let wt: [f32; OB] = std::array::from_fn(|o| unsafe { *w.add(o) });
-            for j in 0..XB {
-                let v: [f32; LANES] = std::array::from_fn(|l| unsafe { *src.add(j * LANES + l) });
-                for o in 0..OB {
-                    for l in 0..LANES {
-                        acc[o][j][l] += wt[o] * v[l];
-                    }
-                }
-            }
-            w = unsafe { w.add(OB) };
-        }
-    }
-    for (o, acc_o) in acc.iter().enumerate() {
-        let dst = unsafe { a.grid.add((blk * OB + o) * a.q_round + q0) };
-        for (j, v) in acc_o.iter().enumerate() {
-            for (l, &x) in v.iter().enumerate() {
-                unsafe { *dst.add(j * LANES + l) = x };
-            }
-        }
-    }
-}
-
-/// One SIMD tile kernel: the same loop as [`portable_tile`] over `$lanes`-wide vectors.
-/// The AVX2 and AVX-512 kernels differ only in their vector type and intrinsics.
-#[cfg(target_arch = "x86_64")]
-macro_rules! simd_tile {
-    ($module:ident, $doc:literal, $feature:literal, $lanes:expr, $vec:ty,
-     $zero:ident, $set1:ident, $load:ident, $fma:ident, $store:ident) => {
-        mod $module {
-            use super::Tile;
-            use std::arch::x86_64::*;
-
-            pub(super) const LANES: usize = $lanes;
-
-            #[doc = $doc]
-            ///
-            /// # Safety
-            /// As [`super::portable_tile`] with `LANES`-wide vectors, and the CPU must
-            /// support the target features named in the attribute.
-            #[target_feature(enable = $feature)]
-            #[allow(clippy::needless_range_loop)]
-            pub(super) unsafe fn tile<const OB: usize, const XB: usize>(
-                a: &Tile,
-                blk: usize,
-                q0: usize,
-            ) {
-                unsafe {
-                    let mut acc: [[$vec; XB]; OB] = [[$zero(); XB]; OB];
-                    for (o, acc_o) in acc.iter_mut().enumerate() {
-                        let b = $set1(*a.bias.add(blk * OB + o));
-                        for v in acc_o.iter_mut() {
-                            *v = b;
-                        }
-                    }
-                    let mut w = a.weights.add(blk * a.cin * a.taps * OB);
-                    for ic in 0..a.cin {
-                        let base = a.input.add(ic * a.chan_stride + q0);
-                        for t in 0..a.taps {
-                            let src = base.add(*a.tap_off.add(t));
-                            let wt: [$vec; OB] = std::array::from_fn(|o| $set1(*w.add(o)));
-                            for j in 0..XB {
-                                let v = $load(src.add(j * LANES));
-                                for o in 0..OB {
-                                    acc[o][j] = $fma(wt[o], v, acc[o][j]);
-                                }
-                            }
-                            w = w.add(OB);
-                        }
-                    }
-                    for (o, acc_o) in acc.iter().enumerate() {
-                        let dst = a.grid.add((blk * OB + o) * a.q_round + q0);
-                        for (j, v) in acc_o.iter().enumerate() {
-                            $store(dst.add(j * LANES), *v);
-                        }
-                    }
-                }
-            }
-        }
-    };
-}
-
-#[cfg(target_arch = "x86_64")]
-simd_tile!(
-    avx2,
-    "The tile kernel with AVX2 + FMA (8 lanes, 16 registers; chosen at load when the CPU has them).",
-    "avx2,fma",
-    8,
-    __m256,
-    _mm256_setzero_ps,
-    _mm256_set1_ps,
-    _mm256_loadu_ps,
-    _mm256_fmadd_ps,
-    _mm256_storeu_ps
-);
-
-#[cfg(target_arch = "x86_64")]
-simd_tile!(
-    avx512,
-    "The tile kernel with AVX-512F (16 lanes, 32 registers; chosen at load when the CPU has it).",
-    "avx512f",
-    16,
-    __m512,
-    _mm512_setzero_ps,
-    _mm512_set1_ps,
-    _mm512_loadu_ps,
-    _mm512_fmadd_ps,
-    _mm512_storeu_ps
-);
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kernels::generic::tests::pseudo;
+    use crate::kernels::tests::every_kernel;
+    use crate::kernels::Isa;
 
     /// The definition, voxel by voxel: the reference every layout trick must match.
     #[allow(clippy::too_many_arguments)]
@@ -612,22 +380,10 @@ mod tests {
         (out, od)
     }
 
-    fn pseudo(n: usize, seed: u32) -> Vec<f32> {
-        let mut s = seed.wrapping_mul(2654435761).wrapping_add(1);
-        (0..n)
-            .map(|_| {
-                s ^= s << 13;
-                s ^= s >> 17;
-                s ^= s << 5;
-                (s % 2001) as f32 / 1000.0 - 1.0
-            })
-            .collect()
-    }
-
     #[test]
     fn every_kernel_matches_the_definition_for_every_tile_shape_stride_and_size() {
-        // The CPUs here have AVX-512: all three kernels are checked (printed).
-        println!("kernels: {:?}", Isa::available());
+        // Every tile kernel this CPU runs (a line is printed for each one skipped).
+        let kernels = every_kernel();
         let workers = Workers::new(2).unwrap();
         // (cin, cout, dims, k, stride, pad): odd sizes, every tile shape, strides 1 and 2.
         let cases = [
@@ -645,11 +401,11 @@ mod tests {
             let w = pseudo(cout * cin * k * k * k, 100 + n as u32);
             let bias = pseudo(cout, 200 + n as u32);
             let (want, od) = reference(&input, dims, cin, &w, cout, k, &bias, stride, pad);
-            for (relu, isa) in [false, true]
+            for (relu, kern) in [false, true]
                 .into_iter()
-                .flat_map(|r| Isa::available().into_iter().map(move |i| (r, i)))
+                .flat_map(|r| kernels.iter().map(move |k| (r, *k)))
             {
-                let conv = Conv3d::with_isa(
+                let conv = Conv3d::new(
                     &[1, cin, dims[0], dims[1], dims[2]],
                     &[cout, cin, k, k, k],
                     &w,
@@ -657,7 +413,7 @@ mod tests {
                     &[stride as i64; 3],
                     &[pad as i64; 6],
                     relu,
-                    isa,
+                    kern,
                 )
                 .unwrap();
                 assert_eq!(conv.output_shape(), vec![1, cout, od[0], od[1], od[2]]);
@@ -672,7 +428,8 @@ mod tests {
                         let r = if relu { r.max(0.0) } else { r };
                         assert!(
                             (g - r).abs() <= 1e-4 * (1.0 + r.abs()),
-                            "case {n} relu {relu} {isa:?}: out[{i}] = {g}, expected {r}"
+                            "case {n} relu {relu} {}: out[{i}] = {g}, expected {r}",
+                            kern.isa()
                         );
                     }
                 }
@@ -684,7 +441,8 @@ mod tests {
     fn refuses_what_it_cannot_run() {
         let w = vec![0.0; 27];
         let ok = |s: &[i64], p: &[i64], shape: &[usize]| {
-            Conv3d::new(shape, &[1, 1, 3, 3, 3], &w, None, s, p, false).is_ok()
+            let k = Kernels::for_isa(Isa::Portable).unwrap();
+            Conv3d::new(shape, &[1, 1, 3, 3, 3], &w, None, s, p, false, k).is_ok()
         };
         assert!(ok(&[], &[1; 6], &[1, 1, 4, 4, 4]));
         assert!(!ok(&[1, 2, 1], &[1; 6], &[1, 1, 4, 4, 4]));

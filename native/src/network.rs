@@ -1,30 +1,34 @@
-//! The native backend: pvhpose's own executor for its own graphs, in Rust, with every
-//! buffer made at load so that a run allocates nothing on the heap.
-//!
-//! Why a third backend: tract gives every op a fresh output tensor (hundreds of heap
-//! allocations and 15-55 MB per autoencoder run, see [`super::TractNetwork`]) and has no
-//! API to hand it caller-owned buffers, and onnxruntime needs a C++ library. pvhpose's
-//! networks use a dozen ONNX ops at fixed shapes, so this translates the graph once
-//! ([`graph::plan`]: shapes folded, Relu fused into its Conv, one buffer per value) and a
-//! run only computes, with the convolutions on a direct tile kernel (AVX2 + FMA where the
-//! CPU has them, portable Rust otherwise) spread over a team of threads started at load.
-//! A graph with any other op or attribute is refused at load with its name (use tract).
-//! Parity with PyTorch, tract and onnxruntime is tested on the golden pairs like theirs.
+//! A planned graph, its buffers and its threads: what a run needs, all made at load.
 
-mod conv;
-mod graph;
-mod ops;
-
-use self::graph::{Binary, Operand, Plan, Step, Unary};
-use super::{guarded_run, BackendKind, Network};
-use crate::error::{Error, Result};
-use crate::model::ModelInfo;
+use crate::error::{self, Error};
+use crate::graph::{self, Binary, Operand, Plan, Step, Unary};
+use crate::kernels::{Isa, Kernels};
+use crate::ops;
 use crate::workers::Workers;
+use tract_onnx::pb;
+
+/// How to load a network.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// Threads for a run, the caller's included (at least 1; 0 is taken as 1).
+    pub threads: usize,
+    /// The kernels; None: [`Isa::selected`] (the `PVHPOSE_KERNEL` override, else the best
+    /// this CPU runs).
+    pub kernel: Option<Isa>,
+}
+
+/// A tensor as the caller declares it: its name (for messages) and shape.
+#[derive(Clone, Copy, Debug)]
+pub struct Declared<'a> {
+    /// The tensor's name.
+    pub name: &'a str,
+    /// Its shape (batch 1).
+    pub shape: &'a [usize],
+}
 
 /// A network run by the native executor. Thread-safety: `Send`, not shared (`run` takes
 /// `&mut self`); its worker threads are its own and stop when it is dropped.
-pub struct NativeNetwork {
-    info: ModelInfo,
+pub struct Network {
     plan: Plan,
     buffers: Vec<Vec<f32>>,
     /// Convolution scratch shared by the layers: packed input, tile grid.
@@ -35,64 +39,83 @@ pub struct NativeNetwork {
     direct: Vec<Option<usize>>,
 }
 
-impl std::fmt::Debug for NativeNetwork {
+impl std::fmt::Debug for Network {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("NativeNetwork")
-            .field("info", &self.info)
+        f.debug_struct("Network")
             .field("steps", &self.plan.steps.len())
+            .field("kernels", &self.plan.kernels.isa())
             .field("workers", &self.workers)
             .finish_non_exhaustive()
     }
 }
 
-fn backend_error(origin: &str, problem: String) -> Error {
-    Error::Backend {
-        backend: "native",
-        origin: origin.to_owned(),
-        problem,
+/// `model`'s graph planned for `input`, its outputs `outputs` (graph output index, declared
+/// tensor) in the order a run returns them, on `kernels`.
+fn plan_checked(
+    model: &pb::ModelProto,
+    input: Declared<'_>,
+    outputs: &[(usize, Declared<'_>)],
+    kernels: &'static Kernels,
+) -> Result<Plan, Error> {
+    let graph = model.graph.as_ref().ok_or(Error::NoGraph)?;
+    let indices: Vec<usize> = outputs.iter().map(|(i, _)| *i).collect();
+    // Every size is checked while planning; a panic must still not cross into the
+    // caller whatever the file holds: the last line of defence.
+    let planned = std::panic::catch_unwind(|| graph::plan(graph, input.shape, &indices, kernels))
+        .unwrap_or_else(|p| Err(format!("planning panicked: {}", panic_message(&*p))));
+    let plan = planned.map_err(error::graph)?;
+    // The plan's sizes must be the declared ones, so that a run never writes a wrong size.
+    let sized = |buf: usize, spec: &Declared<'_>, what: &'static str| {
+        if plan.buffers[buf] == spec.shape.iter().product::<usize>() {
+            Ok(())
+        } else {
+            Err(Error::Size {
+                what,
+                name: spec.name.to_owned(),
+                computed: plan.buffers[buf],
+                declared: spec.shape.to_vec(),
+            })
+        }
+    };
+    sized(plan.input, &input, "input")?;
+    for (&b, (_, spec)) in plan.outputs.iter().zip(outputs) {
+        sized(b, spec, "output")?;
     }
+    Ok(plan)
 }
 
-impl NativeNetwork {
-    pub(crate) fn new(
-        info: ModelInfo,
-        proto: tract_onnx::pb::ModelProto,
-        threads: usize,
-    ) -> Result<NativeNetwork> {
-        let origin = info.origin().to_owned();
-        let graph = proto
-            .graph
-            .as_ref()
-            .ok_or_else(|| backend_error(&origin, "the model has no graph".into()))?;
-        // Every size is checked while planning; a panic must still not cross into the
-        // caller whatever the file holds: the last line of defence.
-        let planned = std::panic::catch_unwind(|| {
-            graph::plan(graph, info.input().shape(), info.graph_outputs())
-        })
-        .unwrap_or_else(|p| Err(format!("planning panicked: {}", super::panic_message(&*p))));
-        let plan =
-            planned.map_err(|e| backend_error(&origin, format!("cannot run this graph: {e}")))?;
-        drop(proto);
-        // The plan's sizes must be the metadata's, so that a run never writes a wrong size.
-        let sized = |buf: usize, spec: &crate::model::TensorSpec, what: &str| {
-            if plan.buffers[buf] == spec.len() {
-                Ok(())
-            } else {
-                Err(backend_error(
-                    &origin,
-                    format!(
-                        "the graph computes {} values for {what} `{}`; the metadata declares {:?}",
-                        plan.buffers[buf],
-                        spec.name(),
-                        spec.shape()
-                    ),
-                ))
-            }
+/// Multiply-adds of one run of `model` for `input`, computing its graph outputs `outputs`
+/// (convolutions, fully connected layers, LSTMs; everything else is a small fraction):
+/// what a benchmark divides by its time. Errors as [`Network::new`]'s planning.
+pub fn multiply_adds(
+    model: &pb::ModelProto,
+    input: &[usize],
+    outputs: &[usize],
+) -> Result<u64, Error> {
+    let graph = model.graph.as_ref().ok_or(Error::NoGraph)?;
+    // The portable kernels run everywhere; the count does not depend on them.
+    let kernels = Kernels::for_isa(Isa::Portable)?;
+    let plan = graph::plan(graph, input, outputs, kernels).map_err(error::graph)?;
+    Ok(plan.multiply_adds())
+}
+
+impl Network {
+    /// Plans `model`'s graph for `input` (shapes folded, Relu fused into its Conv, one buffer per
+    /// value), checks the sizes it computes against `input` and `outputs` (graph output
+    /// index, declared tensor; in the order [`Network::run`] fills them), and makes every
+    /// buffer and thread a run needs.
+    pub fn new(
+        model: &pb::ModelProto,
+        input: Declared<'_>,
+        outputs: &[(usize, Declared<'_>)],
+        options: &Options,
+    ) -> Result<Network, Error> {
+        let isa = match options.kernel {
+            Some(isa) => isa,
+            None => Isa::selected().map_err(Clone::clone)?,
         };
-        sized(plan.input, info.input(), "input")?;
-        for (&b, spec) in plan.outputs.iter().zip(info.outputs()) {
-            sized(b, spec, "output")?;
-        }
+        let kernels = Kernels::for_isa(isa)?;
+        let plan = plan_checked(model, input, outputs, kernels)?;
         let (mut np, mut ng) = (0, 0);
         for s in &plan.steps {
             if let Step::Conv { conv, .. } = s {
@@ -101,14 +124,12 @@ impl NativeNetwork {
                 ng = ng.max(g);
             }
         }
-        let workers = Workers::new(threads).map_err(|e| {
-            backend_error(&origin, format!("could not start {threads} threads: {e}"))
-        })?;
+        let threads = options.threads.max(1);
+        let workers = Workers::new(threads).map_err(|source| Error::Threads { threads, source })?;
         let direct = direct_outputs(&plan);
-        Ok(NativeNetwork {
+        Ok(Network {
             direct,
             buffers: plan.buffers.iter().map(|&n| vec![0.0; n]).collect(),
-            info,
             plan,
             packed: vec![0.0; np],
             grid: vec![0.0; ng],
@@ -116,12 +137,54 @@ impl NativeNetwork {
         })
     }
 
+    /// The kernels it runs on.
+    pub fn isa(&self) -> Isa {
+        self.plan.kernels.isa()
+    }
+
+    /// Multiply-adds of one run (see [`multiply_adds`]).
+    pub fn multiply_adds(&self) -> u64 {
+        self.plan.multiply_adds()
+    }
+
+    /// Runs the network once: reads `input`, overwrites every buffer in `outputs` (one per
+    /// declared output, in order). Allocates nothing. A wrong number or length of buffers
+    /// is an [`Error::Length`], and nothing is written then.
+    pub fn run(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) -> Result<(), Error> {
+        // Checked without allocating; the messages are made on the error path only.
+        let expected = self.plan.buffers[self.plan.input];
+        if input.len() != expected {
+            return Err(Error::Length {
+                what: "input".into(),
+                expected,
+                got: input.len(),
+            });
+        }
+        if outputs.len() != self.plan.outputs.len() {
+            return Err(Error::Outputs {
+                expected: self.plan.outputs.len(),
+                got: outputs.len(),
+            });
+        }
+        for (k, (o, &b)) in outputs.iter().zip(&self.plan.outputs).enumerate() {
+            if o.len() != self.plan.buffers[b] {
+                return Err(Error::Length {
+                    what: format!("output #{k}"),
+                    expected: self.plan.buffers[b],
+                    got: o.len(),
+                });
+            }
+        }
+        self.compute(input, outputs);
+        Ok(())
+    }
+
     /// Threads a run uses, the caller's included.
     pub fn threads(&self) -> usize {
         self.workers.threads()
     }
 
-    fn compute(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) -> Result<()> {
+    fn compute(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) {
         // A run that panicked (caught by the guard) may have left a buffer taken out:
         // restore it, so that the network stays usable (this allocates on that path only).
         for (b, &n) in self.buffers.iter_mut().zip(&self.plan.buffers) {
@@ -134,6 +197,7 @@ impl NativeNetwork {
             packed: &mut self.packed,
             grid: &mut self.grid,
             workers: &self.workers,
+            kernels: self.plan.kernels,
         };
         for (step, direct) in self.plan.steps.iter_mut().zip(&self.direct) {
             if let Step::Lstm {
@@ -176,7 +240,6 @@ impl NativeNetwork {
                 dst.copy_from_slice(&self.buffers[b]);
             }
         }
-        Ok(())
     }
 }
 
@@ -185,6 +248,7 @@ struct Scratch<'a> {
     packed: &'a mut [f32],
     grid: &'a mut [f32],
     workers: &'a Workers,
+    kernels: &'static Kernels,
 }
 
 /// One step (all but the LSTM) from `bufs` into `out`.
@@ -195,7 +259,7 @@ fn run_step(step: &Step, bufs: &[Vec<f32>], out: &mut [f32], s: &mut Scratch<'_>
         }
         Step::Unary { op, input, .. } => match op {
             Unary::Relu => ops::relu(&bufs[*input], out),
-            Unary::Sigmoid => ops::sigmoid(&bufs[*input], out),
+            Unary::Sigmoid => s.kernels.sigmoid(&bufs[*input], out),
         },
         Step::Binary { op, a, b, .. } => {
             let a = &bufs[*a];
@@ -264,23 +328,10 @@ fn some(v: &mut [f32]) -> Option<&mut [f32]> {
     (!v.is_empty()).then_some(v)
 }
 
-impl Network for NativeNetwork {
-    fn info(&self) -> &ModelInfo {
-        &self.info
-    }
-
-    fn backend(&self) -> BackendKind {
-        BackendKind::Native
-    }
-
-    fn run(&mut self, input: &[f32], outputs: &mut [&mut [f32]]) -> Result<()> {
-        guarded_run(
-            "native",
-            self,
-            |n| &n.info,
-            input,
-            outputs,
-            NativeNetwork::compute,
-        )
-    }
+/// A panic's message, for the error that replaces a panic caught while planning.
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".to_owned())
 }

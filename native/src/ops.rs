@@ -1,10 +1,15 @@
 //! The small ops: fully connected layers, transposes (the sub-voxel shuffle), one-index
 //! gathers, element-wise ops and the LSTM. Each is sized at load and writes into buffers
-//! it is given, so a run allocates nothing.
+//! it is given, so a run allocates nothing. Their inner loops are the kernels' (`dot`,
+//! `sigmoid`), picked with the rest at load.
+
+use crate::kernels::generic::sigmoid1;
+use crate::kernels::Kernels;
 
 /// `y = alpha * x B' + beta * c` for a constant `B` (stored as `[n][k]`, rows contiguous).
 #[derive(Debug)]
-pub(super) struct Gemm {
+pub(crate) struct Gemm {
+    kernels: &'static Kernels,
     pub m: usize,
     pub n: usize,
     k: usize,
@@ -15,7 +20,7 @@ pub(super) struct Gemm {
 }
 
 impl Gemm {
-    pub(super) fn new(
+    pub(crate) fn new(
         a_shape: &[usize],
         b_shape: &[usize],
         b: &[f32],
@@ -23,6 +28,7 @@ impl Gemm {
         alpha: f32,
         beta: f32,
         trans_b: bool,
+        kernels: &'static Kernels,
     ) -> Result<Gemm, String> {
         let (m, k) = match a_shape {
             [m, k] => (*m, *k),
@@ -56,103 +62,43 @@ impl Gemm {
                 ))
             }
         };
-        Ok(Gemm { m, n, k, w, c })
+        Ok(Gemm {
+            kernels,
+            m,
+            n,
+            k,
+            w,
+            c,
+        })
     }
 
-    pub(super) fn run(&self, x: &[f32], y: &mut [f32]) {
+    pub(crate) fn run(&self, x: &[f32], y: &mut [f32]) {
         for r in 0..self.m {
             let xr = &x[r * self.k..][..self.k];
             for (i, out) in y[r * self.n..][..self.n].iter_mut().enumerate() {
-                *out = self.c[r * self.n + i] + dot(xr, &self.w[i * self.k..][..self.k]);
+                *out =
+                    self.c[r * self.n + i] + self.kernels.dot(xr, &self.w[i * self.k..][..self.k]);
             }
         }
     }
-}
 
-/// A dot product: AVX2 + FMA where the CPU has them (the detection is cached by std),
-/// else 8 independent lanes in plain Rust.
-fn dot(a: &[f32], b: &[f32]) -> f32 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the features were just detected.
-            return unsafe { dot_avx2(a, b) };
-        }
+    /// Multiply-adds of one run.
+    pub(crate) fn multiply_adds(&self) -> u64 {
+        (self.m * self.n * self.k) as u64
     }
-    dot_portable(a, b)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn dot_avx2(a: &[f32], b: &[f32]) -> f32 {
-    use std::arch::x86_64::*;
-    let n = a.len().min(b.len());
-    let (mut acc0, mut acc1) = (_mm256_setzero_ps(), _mm256_setzero_ps());
-    let mut i = 0;
-    // SAFETY: every load is of 8 values starting below n - 7.
-    unsafe {
-        while i + 16 <= n {
-            acc0 = _mm256_fmadd_ps(
-                _mm256_loadu_ps(a.as_ptr().add(i)),
-                _mm256_loadu_ps(b.as_ptr().add(i)),
-                acc0,
-            );
-            acc1 = _mm256_fmadd_ps(
-                _mm256_loadu_ps(a.as_ptr().add(i + 8)),
-                _mm256_loadu_ps(b.as_ptr().add(i + 8)),
-                acc1,
-            );
-            i += 16;
-        }
-        if i + 8 <= n {
-            acc0 = _mm256_fmadd_ps(
-                _mm256_loadu_ps(a.as_ptr().add(i)),
-                _mm256_loadu_ps(b.as_ptr().add(i)),
-                acc0,
-            );
-            i += 8;
-        }
-        let mut lanes = [0.0f32; 8];
-        _mm256_storeu_ps(lanes.as_mut_ptr(), _mm256_add_ps(acc0, acc1));
-        lanes.iter().sum::<f32>()
-            + a[i..n]
-                .iter()
-                .zip(&b[i..n])
-                .map(|(x, y)| x * y)
-                .sum::<f32>()
-    }
-}
-
-/// [`dot`] in 8 independent lanes (so that it vectorises without fast-math).
-fn dot_portable(a: &[f32], b: &[f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
-    let tail: f32 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    for (x, y) in ca.zip(cb) {
-        for l in 0..8 {
-            acc[l] += x[l] * y[l];
-        }
-    }
-    acc.iter().sum::<f32>() + tail
 }
 
 /// A transpose by a gather table made at load (4 bytes per element): the 8-D sub-voxel
 /// shuffle has a 2-long innermost axis, where a strided loop would spend its time on
 /// index arithmetic.
 #[derive(Debug)]
-pub(super) struct Transpose {
+pub(crate) struct Transpose {
     out_shape: Vec<usize>,
     table: Vec<u32>,
 }
 
 impl Transpose {
-    pub(super) fn new(shape: &[usize], perm: &[usize]) -> Result<Transpose, String> {
+    pub(crate) fn new(shape: &[usize], perm: &[usize]) -> Result<Transpose, String> {
         let r = shape.len();
         let mut seen = vec![false; r];
         if perm.len() != r
@@ -192,90 +138,27 @@ impl Transpose {
         Ok(Transpose { out_shape, table })
     }
 
-    pub(super) fn output_shape(&self) -> Vec<usize> {
+    pub(crate) fn output_shape(&self) -> Vec<usize> {
         self.out_shape.clone()
     }
 
-    pub(super) fn run(&self, x: &[f32], y: &mut [f32]) {
+    pub(crate) fn run(&self, x: &[f32], y: &mut [f32]) {
         for (o, &i) in y.iter_mut().zip(&self.table) {
             *o = x[i as usize];
         }
     }
 }
 
-pub(super) fn relu(x: &[f32], y: &mut [f32]) {
+pub(crate) fn relu(x: &[f32], y: &mut [f32]) {
     for (o, &v) in y.iter_mut().zip(x) {
         *o = v.max(0.0);
     }
 }
 
-/// The logistic function over a slice: 8 at a time with AVX2 + FMA where the CPU has them
-/// (the x4 volume is 2 M values, where libm's `expf` one by one cost 9 % of the run).
-pub(super) fn sigmoid(x: &[f32], y: &mut [f32]) {
-    let n = x.len().min(y.len());
-    let mut done = 0;
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the features were just detected; it reads and writes below n.
-            done = unsafe { sigmoid_avx2(&x[..n], &mut y[..n]) };
-        }
-    }
-    for (o, &v) in y[done..n].iter_mut().zip(&x[done..n]) {
-        *o = sigmoid1(v);
-    }
-}
-
-/// `1 / (1 + exp(-x))` for the whole 8-value chunks of `x`; returns how many were done.
-/// exp by Cody-Waite range reduction and Cephes' degree-5 polynomial (relative error about
-/// 2e-7, against 1e-4 allowed on the volume).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn sigmoid_avx2(x: &[f32], y: &mut [f32]) -> usize {
-    use std::arch::x86_64::*;
-    let n = x.len() / 8 * 8;
-    let c = |v: f32| _mm256_set1_ps(v);
-    for i in (0..n).step_by(8) {
-        // SAFETY: i + 8 <= n <= both lengths.
-        unsafe {
-            let v = _mm256_loadu_ps(x.as_ptr().add(i));
-            // e = exp(-v), with -v clamped where expf over/underflows.
-            let t = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(c(0.0), v), c(-87.3)), c(88.3));
-            let k = _mm256_round_ps(
-                _mm256_mul_ps(t, c(std::f32::consts::LOG2_E)),
-                _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC,
-            );
-            let r = _mm256_fnmadd_ps(k, c(0.693_359_4), t);
-            let r = _mm256_fnmadd_ps(k, c(-2.121_944_4e-4), r);
-            let mut p = c(1.987_569_1e-4);
-            p = _mm256_fmadd_ps(p, r, c(1.398_2e-3));
-            p = _mm256_fmadd_ps(p, r, c(8.333_452e-3));
-            p = _mm256_fmadd_ps(p, r, c(4.166_579_6e-2));
-            p = _mm256_fmadd_ps(p, r, c(0.166_666_65));
-            p = _mm256_fmadd_ps(p, r, c(0.5));
-            let e = _mm256_fmadd_ps(_mm256_mul_ps(p, r), r, _mm256_add_ps(r, c(1.0)));
-            let scale = _mm256_castsi256_ps(_mm256_slli_epi32(
-                _mm256_add_epi32(_mm256_cvtps_epi32(k), _mm256_set1_epi32(127)),
-                23,
-            ));
-            let e = _mm256_mul_ps(e, scale);
-            _mm256_storeu_ps(
-                y.as_mut_ptr().add(i),
-                _mm256_div_ps(c(1.0), _mm256_add_ps(c(1.0), e)),
-            );
-        }
-    }
-    n
-}
-
-fn sigmoid1(v: f32) -> f32 {
-    1.0 / (1.0 + (-v).exp())
-}
-
 /// One ONNX LSTM layer, forward, batch 1, default activations (sigmoid, tanh, tanh).
 #[derive(Debug)]
-pub(super) struct Lstm {
+pub(crate) struct Lstm {
+    kernels: &'static Kernels,
     pub seq: usize,
     pub hidden: usize,
     input: usize,
@@ -294,7 +177,7 @@ pub(super) struct Lstm {
 
 impl Lstm {
     #[allow(clippy::too_many_arguments)]
-    pub(super) fn new(
+    pub(crate) fn new(
         x_shape: &[usize],
         w_shape: &[usize],
         w: &[f32],
@@ -304,6 +187,7 @@ impl Lstm {
         h0: Option<&[f32]>,
         c0: Option<&[f32]>,
         hidden_size: i64,
+        kernels: &'static Kernels,
     ) -> Result<Lstm, String> {
         let (seq, input) = match x_shape {
             [s, 1, i] => (*s, *i),
@@ -331,6 +215,7 @@ impl Lstm {
             Some(v) => Err(format!("{what} has {} values; expected {h}", v.len())),
         };
         Ok(Lstm {
+            kernels,
             seq,
             hidden: h,
             input,
@@ -345,8 +230,14 @@ impl Lstm {
         })
     }
 
+    /// Multiply-adds of one run: per step, four gates of `hidden` dot products over the
+    /// input and the hidden state.
+    pub(crate) fn multiply_adds(&self) -> u64 {
+        (self.seq * 4 * self.hidden * (self.input + self.hidden)) as u64
+    }
+
     /// `x` `[seq][input]`; writes Y `[seq][h]`, Y_h and Y_c `[h]` where given.
-    pub(super) fn run(
+    pub(crate) fn run(
         &mut self,
         x: &[f32],
         mut y: Option<&mut [f32]>,
@@ -360,8 +251,10 @@ impl Lstm {
             let xt = &x[t * self.input..][..self.input];
             for (g, out) in self.gates.iter_mut().enumerate() {
                 *out = self.b[g]
-                    + dot(xt, &self.w[g * self.input..][..self.input])
-                    + dot(&self.h, &self.r[g * h..][..h]);
+                    + self
+                        .kernels
+                        .dot(xt, &self.w[g * self.input..][..self.input])
+                    + self.kernels.dot(&self.h, &self.r[g * h..][..h]);
             }
             for j in 0..h {
                 let i = sigmoid1(self.gates[j]);
@@ -387,9 +280,16 @@ impl Lstm {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kernels::tests::every_kernel;
 
     #[test]
     fn gemm_both_layouts_and_bias() {
+        for k in every_kernel() {
+            gemm_with(k);
+        }
+    }
+
+    fn gemm_with(kernels: &'static Kernels) {
         // x [1,3], B [2,3] transposed; y = x B' + c.
         let g = Gemm::new(
             &[1, 3],
@@ -399,8 +299,10 @@ mod tests {
             1.0,
             1.0,
             true,
+            kernels,
         )
         .unwrap();
+        assert_eq!(g.multiply_adds(), 6);
         let mut y = [0.0; 2];
         g.run(&[1., 0., 2.], &mut y);
         assert_eq!(y, [1. + 7., -1. + 16.]);
@@ -412,48 +314,12 @@ mod tests {
             2.0,
             1.0,
             false,
+            kernels,
         )
         .unwrap();
         g.run(&[1., 0., 2.], &mut y);
         assert_eq!(y, [14., 32.]);
-        assert!(Gemm::new(&[1, 4], &[2, 3], &[0.; 6], None, 1.0, 1.0, true).is_err());
-        let long: Vec<f32> = (0..21).map(|i| i as f32).collect();
-        let want = (0..21).map(|i| (i * i) as f32).sum::<f32>();
-        assert_eq!(dot(&long, &long), want);
-        assert_eq!(dot_portable(&long, &long), want);
-        for n in [0, 7, 8, 15, 16, 17, 40] {
-            assert_eq!(
-                dot(&long[..n.min(21)], &long[..n.min(21)]),
-                dot_portable(&long[..n.min(21)], &long[..n.min(21)])
-            );
-        }
-    }
-
-    #[test]
-    fn sigmoid_matches_the_definition_everywhere() {
-        let x: Vec<f32> = (-2000..=2000)
-            .map(|i| i as f32 * 0.05)
-            .chain([
-                f32::MAX,
-                f32::MIN,
-                1e-30,
-                -1e-30,
-                0.0,
-                89.0,
-                -89.0,
-                200.0,
-                -200.0,
-            ])
-            .collect();
-        let mut y = vec![f32::NAN; x.len()];
-        sigmoid(&x, &mut y);
-        for (&v, &s) in x.iter().zip(&y) {
-            let want = 1.0 / (1.0 + (-(v as f64)).exp());
-            assert!(
-                (s as f64 - want).abs() <= 1e-6 * want.max(1e-30) + 1e-37 && s.is_finite(),
-                "sigmoid({v}) = {s}, expected {want}"
-            );
-        }
+        assert!(Gemm::new(&[1, 4], &[2, 3], &[0.; 6], None, 1.0, 1.0, true, kernels).is_err());
     }
 
     #[test]
@@ -476,6 +342,12 @@ mod tests {
 
     #[test]
     fn lstm_one_cell_by_hand() {
+        for k in every_kernel() {
+            lstm_with(k);
+        }
+    }
+
+    fn lstm_with(kernels: &'static Kernels) {
         // hidden 1, input 1: gates i, o, f, c with weights 1, 2, 3, 4 and recurrent 0.5.
         let mut l = Lstm::new(
             &[2, 1, 1],
@@ -487,8 +359,10 @@ mod tests {
             None,
             None,
             1,
+            kernels,
         )
         .unwrap();
+        assert_eq!(l.multiply_adds(), 2 * 4 * (1 + 1));
         let (mut y, mut yh, mut yc) = ([0.0; 2], [0.0], [0.0]);
         l.run(&[1.0, -1.0], Some(&mut y), Some(&mut yh), Some(&mut yc));
         let s = |v: f64| 1.0 / (1.0 + (-v).exp());
