@@ -20,6 +20,7 @@ pub(crate) struct Gemm {
 }
 
 impl Gemm {
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn new(
         a_shape: &[usize],
         b_shape: &[usize],
