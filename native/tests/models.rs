@@ -47,7 +47,10 @@ fn runnable() -> Vec<Isa> {
         .filter(|isa| match isa.check() {
             Ok(()) => true,
             Err(why) => {
-                println!("skipped {isa}: {why}");
+                // Straight to stderr, past the test harness's capture: a skipped kernel is
+                // named in every run's output, not only in a failing one.
+                use std::io::Write as _;
+                let _ = writeln!(std::io::stderr(), "skipped {isa}: {why}");
                 false
             }
         })

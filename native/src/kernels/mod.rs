@@ -247,7 +247,10 @@ pub(crate) mod tests {
                 Ok(k) => Some(k),
                 Err(_) => {
                     let why = isa.check().err().unwrap_or_default();
-                    println!("skipped {isa}: {why}");
+                    // Straight to stderr, past the test harness's capture: a skipped kernel is
+                    // named in every run's output, not only in a failing one.
+                    use std::io::Write as _;
+                    let _ = writeln!(std::io::stderr(), "skipped {isa}: {why}");
                     None
                 }
             })
