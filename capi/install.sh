@@ -4,7 +4,7 @@
 # It does what `cargo cinstall -p pvhpose-capi --release` (cargo-c) does, without cargo-c.
 #
 #   capi/install.sh [--prefix /usr/local] [--libdir DIR] [--includedir DIR]
-#                   [--profile release] [--no-bundled-models] [--features "ort"]
+#                   [--profile dist] [--no-bundled-models] [--features "ort"]
 #                   [--from TARGET_PROFILE_DIR]
 #
 # --from takes libraries already built (e.g. target/debug after `cargo build --workspace`)
@@ -13,7 +13,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
-prefix=/usr/local libdir= includedir= profile=release from= features= bundled=1
+prefix=/usr/local libdir= includedir= profile=dist from= features= bundled=1
 while [ $# -gt 0 ]; do
     case "$1" in
         --prefix) prefix=$2; shift 2 ;;

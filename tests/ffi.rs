@@ -3,7 +3,11 @@
 //! the shared and once against the static library, run on a held-out clip rendered here
 //! from the bundled motion capture; the C program once more under valgrind (memcheck:
 //! no leak, no invalid access) when valgrind is installed (required with
-//! `PVHPOSE_REQUIRE_VALGRIND=1`, as `.ci/run` sets).
+//! `PVHPOSE_REQUIRE_VALGRIND=1`, as `.ci/run` sets). The memcheck run uses the native
+//! backend's portable kernels (`PVHPOSE_KERNEL=portable`): valgrind runs the AVX2 ones
+//! about 10x slower than the rest of the program (measured: 102 s against 9 s for one
+//! frame under `--tool=none`, against 0.4 s without valgrind), and every vector kernel
+//! is tested against the portable one in pvhpose-native's own tests.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -96,7 +100,7 @@ fn compile(compiler: &str, std: &str, src: &str, out: &Path, link: &[String]) {
     );
 }
 
-fn run(program: &Path, dir: &Path, wrapper: &[&str]) -> String {
+fn run(program: &Path, dir: &Path, wrapper: &[&str], envs: &[(&str, &str)]) -> String {
     let mut cmd = match wrapper.split_first() {
         Some((w, rest)) => {
             let mut c = Command::new(w);
@@ -109,6 +113,7 @@ fn run(program: &Path, dir: &Path, wrapper: &[&str]) -> String {
         .arg(dir)
         .arg(format!("{BOUND_MM}"))
         .env("LD_LIBRARY_PATH", lib_dir())
+        .envs(envs.iter().copied())
         .output()
         .unwrap();
     let text = format!(
@@ -155,12 +160,12 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
     for (link, kind) in [(&shared, "shared"), (&fixed, "static")] {
         let c = dir.join(format!("test_api_c_{kind}"));
         compile("cc", "c11", "test_api.c", &c, link);
-        let out = run(&c, &dir, &[]);
+        let out = run(&c, &dir, &[], &[]);
         println!("{kind}: {out}");
         assert!(out.contains("C: all checks passed"), "{out}");
         let cpp = dir.join(format!("test_api_cpp_{kind}"));
         compile("c++", "c++17", "test_api.cpp", &cpp, link);
-        let out = run(&cpp, &dir, &[]);
+        let out = run(&cpp, &dir, &[], &[]);
         println!("{kind}: {out}");
         assert!(out.contains("C++: all checks passed"), "{out}");
     }
@@ -176,10 +181,10 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
         println!("valgrind not installed: memcheck run skipped");
         return;
     }
-    // Under memcheck: two frames keep it to a minute.
+    // Under memcheck: one frame (and the bad frames after it) keeps it to a minute.
     let vdir = dir.join("valgrind");
     std::fs::create_dir_all(&vdir).unwrap();
-    write_inputs(&vdir, 2);
+    write_inputs(&vdir, 1);
     let out = run(
         &dir.join("test_api_c_shared"),
         &vdir,
@@ -190,6 +195,7 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
             "--errors-for-leak-kinds=definite,indirect",
             "--show-leak-kinds=definite,indirect",
         ],
+        &[("PVHPOSE_KERNEL", "portable")],
     );
     assert!(
         out.contains("ERROR SUMMARY: 0 errors"),
