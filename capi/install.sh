@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs libpvhpose for C and C++ users: a stripped libpvhpose.so with its soname and
 # version links, libpvhpose.a, pvhpose.h and a pvhpose.pc whose paths are the prefix's.
-# It does what `cargo cinstall -p pvhpose-capi --release` (cargo-c) does, without cargo-c.
+# It does what `cargo cinstall -p pvhpose-capi --profile dist` (cargo-c) does, without cargo-c.
 #
 #   capi/install.sh [--prefix /usr/local] [--libdir DIR] [--includedir DIR]
 #                   [--profile dist] [--no-bundled-models] [--features "ort"]
