@@ -4,7 +4,7 @@
 # It does what `cargo cinstall -p pvhpose-capi --profile dist` (cargo-c) does, without cargo-c.
 #
 #   capi/install.sh [--prefix /usr/local] [--libdir DIR] [--includedir DIR]
-#                   [--profile dist] [--no-bundled-models] [--features "ort"]
+#                   [--profile dist] [--no-bundled-models] [--no-tract] [--features "ort"]
 #                   [--from TARGET_PROFILE_DIR]
 #
 # --from takes libraries already built (e.g. target/debug after `cargo build --workspace`)
@@ -13,7 +13,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
-prefix=/usr/local libdir= includedir= profile=dist from= features= bundled=1
+prefix=/usr/local libdir= includedir= profile=dist from= features= bundled=1 tract=1
 while [ $# -gt 0 ]; do
     case "$1" in
         --prefix) prefix=$2; shift 2 ;;
@@ -22,6 +22,7 @@ while [ $# -gt 0 ]; do
         --profile) profile=$2; shift 2 ;;
         --features) features=$2; shift 2 ;;
         --no-bundled-models) bundled=0; shift ;;
+        --no-tract) tract=0; shift ;;
         --from) from=$2; shift 2 ;;
         -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
         *) echo "install.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -36,9 +37,10 @@ IFS=. read -r major minor patch <<<"$version"
 soname="libpvhpose.so.$major.$minor"
 
 if [ -z "$from" ]; then
-    args=(build -p pvhpose-capi --profile "$profile")
-    [ "$bundled" = 1 ] || args+=(--no-default-features)
-    [ -z "$features" ] || args+=(--features "$features")
+    # The crate's default features are bundled-models and tract; each can be left out.
+    [ "$bundled" = 1 ] && features="bundled-models $features"
+    [ "$tract" = 1 ] && features="tract $features"
+    args=(build -p pvhpose-capi --profile "$profile" --no-default-features --features "$features")
     (cd "$root" && cargo "${args[@]}")
     dir=$profile
     [ "$profile" = dev ] && dir=debug

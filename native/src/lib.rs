@@ -21,6 +21,7 @@ mod graph;
 mod kernels;
 mod network;
 mod ops;
+pub mod pb;
 mod workers;
 
 pub use error::{Error, KernelError};

@@ -4,8 +4,8 @@ use crate::error::{self, Error};
 use crate::graph::{self, Binary, Operand, Plan, Step, Unary};
 use crate::kernels::{Isa, Kernels};
 use crate::ops;
+use crate::pb;
 use crate::workers::Workers;
-use tract_onnx::pb;
 
 /// How to load a network.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -5,18 +5,16 @@
 
 use std::path::PathBuf;
 
+use prost::Message as _;
+use pvhpose_native::pb;
 use pvhpose_native::{multiply_adds, Declared, Isa, Network, Options};
-use tract_onnx::pb;
-use tract_onnx::prelude::Framework;
 
 fn model(file: &str) -> pb::ModelProto {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../onnx")
         .join(file);
     let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    tract_onnx::onnx()
-        .proto_model_for_read(&mut &bytes[..])
-        .unwrap_or_else(|e| panic!("{file}: {e}"))
+    pb::ModelProto::decode(&bytes[..]).unwrap_or_else(|e| panic!("{file}: {e}"))
 }
 
 /// A value's static shape as the exporter wrote it (batch 1 where it is symbolic).

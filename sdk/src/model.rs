@@ -9,8 +9,8 @@
 //! for the model it needs ([`ModelInfo::expect_autoencoder`], [`ModelInfo::expect_lstm`])
 //! and get an error that names both sides when it is the wrong one.
 //!
-//! The protobuf is decoded with tract-onnx's own `ModelProto` (no second protobuf crate), once
-//! per load, for both backends.
+//! The protobuf is decoded with prost into `pvhpose_native::pb` (ONNX's messages), once per
+//! load: the native backend plans from it; tract and onnxruntime read the bytes themselves.
 //!
 //! # Keys read (format 1)
 //!
@@ -34,8 +34,8 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
 
-use tract_onnx::pb;
-use tract_onnx::prelude::Framework;
+use prost::Message as _;
+use pvhpose_native::pb;
 
 use crate::error::{Error, Result};
 use crate::skeleton::{JOINTS, POSE_DIM};
@@ -314,9 +314,7 @@ pub(crate) fn decode(bytes: &[u8], origin: &str) -> Result<(ModelInfo, pb::Model
     if bytes.is_empty() {
         return Err(invalid(origin, "the file is empty; expected an ONNX model"));
     }
-    let proto = tract_onnx::onnx()
-        .proto_model_for_read(&mut &bytes[..])
-        .map_err(|e| {
+    let proto = pb::ModelProto::decode(bytes).map_err(|e| {
             invalid(
                 origin,
                 format!("not an ONNX model: protobuf decoding failed ({e:#}); expected an ONNX file as written by onnx/train/export.py"),

@@ -13,7 +13,7 @@ mod shapes;
 
 use std::collections::HashMap;
 
-use tract_onnx::pb;
+use crate::pb;
 
 use crate::conv::Conv3d;
 use crate::kernels::Kernels;

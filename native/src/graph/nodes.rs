@@ -2,7 +2,7 @@
 //! attribute it does not read is absent, and either folds the node into a constant (shape
 //! arithmetic) or adds one step over buffers of known size.
 
-use tract_onnx::pb;
+use crate::pb;
 
 use super::shapes::{
     broadcast_dims, broadcast_shape, concat, expand, gather, reshape, squeeze, unsqueeze,

@@ -5,8 +5,9 @@
 //!   a run allocates nothing. It runs the ops pvhpose's networks are made of and refuses
 //!   any other graph at load. The default where it has vector kernels for the CPU
 //!   (x86-64 with AVX2 + FMA or AVX-512; see [`BackendKind::for_this_cpu`]).
-//! - [`BackendKind::Tract`]: tract, pure Rust, always built in; any ONNX graph tract
-//!   supports (e.g. the paper profile's ConvTranspose), at the cost of fresh tensors per op.
+//! - [`BackendKind::Tract`] (Cargo feature `tract`, on by default): tract, pure Rust; any
+//!   ONNX graph tract supports (e.g. the paper profile's ConvTranspose), at the cost of fresh
+//!   tensors per op.
 //!   The default elsewhere (e.g. aarch64, where tract has NEON kernels and the native
 //!   executor only its portable loops).
 //! - [`BackendKind::Ort`] (Cargo feature `ort`): onnxruntime, loaded at run time from a shared
@@ -19,7 +20,7 @@
 //! everything a run needs. [`Network::run`] is shaped for the engine's per-frame loop: the
 //! caller owns the input and output buffers (flat, row-major, f32) and reuses them, and the
 //! network keeps its own state between runs; how much each backend still allocates per run is
-//! measured and documented on [`NativeNetwork`] (nothing), [`TractNetwork`] and `OrtNetwork`.
+//! measured and documented on [`NativeNetwork`] (nothing), `TractNetwork` and `OrtNetwork`.
 //!
 //! ```no_run
 //! use pvhpose::backend::{self, BackendOptions};
@@ -44,11 +45,13 @@ use crate::model::{self, ModelInfo};
 mod native;
 #[cfg(feature = "ort")]
 mod ort;
+#[cfg(feature = "tract")]
 mod tract;
 
 pub use self::native::{Isa, NativeNetwork};
 #[cfg(feature = "ort")]
 pub use self::ort::OrtNetwork;
+#[cfg(feature = "tract")]
 pub use self::tract::TractNetwork;
 
 /// The most threads a network may be given: far beyond any CPU this runs on, low enough to
@@ -99,9 +102,10 @@ impl BackendKind {
     /// engine's and the C ABI's): [`BackendKind::Native`] where it has vector kernels for
     /// the CPU ([`Isa::detected`] is AVX2 + FMA or AVX-512), else [`BackendKind::Tract`],
     /// whose own kernels (NEON on aarch64, ...) beat the native executor's portable loops.
-    /// `PVHPOSE_KERNEL` does not change it: that chooses among the native kernels.
+    /// Native everywhere when built without the `tract` feature. `PVHPOSE_KERNEL` does not
+    /// change it: that chooses among the native kernels.
     pub fn for_this_cpu() -> BackendKind {
-        if Isa::detected().is_vector() {
+        if Isa::detected().is_vector() || !cfg!(feature = "tract") {
             BackendKind::Native
         } else {
             BackendKind::Tract
@@ -189,7 +193,19 @@ pub fn load<'a>(
     let threads = resolve_threads(options.threads)?;
     let (info, proto) = model::decode(bytes, &origin)?;
     match options.kind {
-        BackendKind::Tract => Ok(Box::new(TractNetwork::new(info, proto, threads)?)),
+        #[cfg(feature = "tract")]
+        BackendKind::Tract => {
+            drop(proto); // tract decodes the bytes into its own messages
+            Ok(Box::new(TractNetwork::new(info, bytes, threads)?))
+        }
+        #[cfg(not(feature = "tract"))]
+        BackendKind::Tract => Err(Error::Backend {
+            backend: "tract",
+            origin,
+            problem: "this pvhpose was built without the `tract` Cargo feature; rebuild with \
+                      `--features tract`, or use BackendKind::Native"
+                .into(),
+        }),
         BackendKind::Native => Ok(Box::new(NativeNetwork::new(info, proto, threads)?)),
         #[cfg(feature = "ort")]
         BackendKind::Ort => {
@@ -322,20 +338,20 @@ mod tests {
 
     #[test]
     fn the_default_backend_is_native_only_where_it_has_vector_kernels() {
-        let want = if Isa::detected().is_vector() {
+        let want = if Isa::detected().is_vector() || !cfg!(feature = "tract") {
             BackendKind::Native
         } else {
             BackendKind::Tract
         };
         assert_eq!(BackendKind::default(), want);
         assert_eq!(BackendOptions::default().kind, want);
-        #[cfg(target_arch = "x86_64")]
+        #[cfg(all(target_arch = "x86_64", feature = "tract"))]
         assert_eq!(
             want == BackendKind::Native,
             std::arch::is_x86_feature_detected!("avx2")
                 && std::arch::is_x86_feature_detected!("fma")
         );
-        #[cfg(not(target_arch = "x86_64"))]
+        #[cfg(all(not(target_arch = "x86_64"), feature = "tract"))]
         assert_eq!(want, BackendKind::Tract);
     }
 }

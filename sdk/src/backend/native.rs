@@ -40,7 +40,7 @@ fn declared(s: &TensorSpec) -> Declared<'_> {
 impl NativeNetwork {
     pub(crate) fn new(
         info: ModelInfo,
-        proto: tract_onnx::pb::ModelProto,
+        proto: pvhpose_native::pb::ModelProto,
         threads: usize,
     ) -> Result<NativeNetwork> {
         let options = pvhpose_native::Options {
@@ -82,7 +82,10 @@ impl NativeNetwork {
 }
 
 /// Multiply-adds of one run of a decoded model, counted on its planned graph.
-pub(crate) fn multiply_adds(info: &ModelInfo, proto: &tract_onnx::pb::ModelProto) -> Result<u64> {
+pub(crate) fn multiply_adds(
+    info: &ModelInfo,
+    proto: &pvhpose_native::pb::ModelProto,
+) -> Result<u64> {
     pvhpose_native::multiply_adds(proto, info.input().shape(), info.graph_outputs())
         .map_err(|e| backend_error(info.origin(), e))
 }

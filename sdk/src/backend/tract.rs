@@ -1,10 +1,9 @@
-//! The tract backend: pure Rust, always built in.
+//! The tract backend: pure Rust (Cargo feature `tract`, on by default).
 
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::{Arc, Mutex};
 
-use tract_onnx::pb;
 use tract_onnx::prelude::tract_linalg::multithread::Executor;
 use tract_onnx::prelude::{
     tvec, Datum, Framework, InferenceFact, InferenceModelExt, RunOptions, TValue, Tensor,
@@ -69,11 +68,7 @@ impl std::fmt::Debug for TractNetwork {
 }
 
 impl TractNetwork {
-    pub(crate) fn new(
-        info: ModelInfo,
-        proto: pb::ModelProto,
-        threads: usize,
-    ) -> Result<TractNetwork> {
+    pub(crate) fn new(info: ModelInfo, bytes: &[u8], threads: usize) -> Result<TractNetwork> {
         let origin = info.origin().to_owned();
         let build = || -> Result<TractNetwork> {
             let fail = |stage: &str| {
@@ -83,8 +78,11 @@ impl TractNetwork {
             };
             // Value info is only a hint, and a symbolic batch in it (dynamo exports) would
             // clash with the concrete input fact set below.
-            let mut model = tract_onnx::onnx()
-                .with_ignore_value_info(true)
+            let onnx = tract_onnx::onnx().with_ignore_value_info(true);
+            let proto = onnx
+                .proto_model_for_read(&mut &bytes[..])
+                .map_err(fail("could not decode the ONNX protobuf"))?;
+            let mut model = onnx
                 .model_for_proto_model(&proto)
                 .map_err(fail("could not translate the ONNX graph"))?;
             drop(proto);
