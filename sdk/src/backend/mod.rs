@@ -202,8 +202,9 @@ pub fn load<'a>(
         BackendKind::Tract => Err(Error::Backend {
             backend: "tract",
             origin,
-            problem: "this pvhpose was built without the `tract` Cargo feature; rebuild with \
-                      `--features tract`, or use BackendKind::Native"
+            problem: "this pvhpose was built without the tract backend (Cargo feature \
+                      `tract`; capi/install.sh without --no-tract); use the native backend \
+                      (BackendKind::Native, PVH_BACKEND_NATIVE)"
                 .into(),
         }),
         BackendKind::Native => Ok(Box::new(NativeNetwork::new(info, proto, threads)?)),
