@@ -7,8 +7,10 @@
 #                   [--profile dist] [--no-bundled-models] [--no-tract] [--features "ort"]
 #                   [--from TARGET_PROFILE_DIR]
 #
-# --from takes libraries already built (e.g. target/debug after `cargo build --workspace`)
-# instead of building; DESTDIR stages the install as make's does. Then:
+# --no-tract leaves the tract backend out (native only: 37 MB with the models, 1.1 MB
+# without; the default is 63 MB). --from takes libraries already built (e.g. target/debug
+# after `cargo build --workspace`) instead of building; DESTDIR stages the install as
+# make's does. Then:
 #   cc app.c $(PKG_CONFIG_PATH=PREFIX/lib/pkgconfig pkg-config --cflags --libs pvhpose)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
