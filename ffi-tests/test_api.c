@@ -185,10 +185,22 @@ int main(int argc, char **argv) {
         expect_status(pvh_engine_process(engine, views, (size_t)cams, NULL, 0, &people),
                       PVH_STATUS_INVALID_ARGUMENT, "unknown pixel format");
         views[1] = saved;
+        /* NULL data: camera 1 is absent this frame and abstains; the others still find the person. */
         views[1].data = NULL;
-        expect_status(pvh_engine_process(engine, views, (size_t)cams, NULL, 0, &people),
-                      PVH_STATUS_NULL_ARGUMENT, "NULL matte data");
+        views[1].width = 0;
+        expect_status(pvh_engine_process(engine, views, (size_t)cams, NULL, 0, &people), PVH_STATUS_OK,
+                      "camera 1 absent");
+        CHECK(people == 1, "%zu people with camera 1 absent, expected 1", people);
         views[1] = saved;
+        /* Every camera absent: nobody, not an error. */
+        {
+            pvh_matte *none = (pvh_matte *)calloc((size_t)cams, sizeof *none);
+            people = 99;
+            expect_status(pvh_engine_process(engine, none, (size_t)cams, NULL, 0, &people), PVH_STATUS_OK,
+                          "every camera absent");
+            CHECK(people == 0, "%zu people with every camera absent, expected 0", people);
+            free(none);
+        }
         (void)data;
     }
     {

@@ -195,8 +195,13 @@ typedef struct pvh_engine_options pvh_engine_options;
 typedef struct pvh_rig pvh_rig;
 
 // One matte for `pvh_engine_process`.
+//
+// A camera may be absent from a frame (a dropped stream, an unusable image): set its
+// `data` to NULL (the other fields are then not read). An absent camera abstains in the
+// PVH and the subject search, so the frame gives what a rig without that camera would.
+// With every camera absent the frame finds nobody.
 typedef struct pvh_matte {
-  // First pixel of the first row.
+  // First pixel of the first row; NULL: this camera is absent this frame.
   const void *data;
   // Width, pixels (the camera's).
   uint32_t width;

@@ -248,6 +248,62 @@ fn options_that_do_not_fit_are_refused() {
 /// Two people in the scene: two held-out sequences placed apart, their mattes joined
 /// (a segmentation's foreground is the union of both silhouettes). Each must be found,
 /// tracked under its own stable id, and posed within the bound.
+/// A camera absent from a frame abstains: k absent cameras give the people a rig built
+/// without them gives (the same capture volume: it is the rig's, declared or derived),
+/// joints raw and smoothed within 1 mm, and the same tracks, for k = 1..3.
+#[test]
+fn absent_cameras_give_the_rig_without_them() {
+    const FRAMES: usize = 6;
+    let (gen, samples) = clip_frames(FRAMES);
+    let rig = gen.rig();
+    let names = rig.names();
+    for absent in [&[3][..], &[1, 5], &[0, 2, 6]] {
+        let kept: Vec<&str> = (0..rig.len())
+            .filter(|k| !absent.contains(k))
+            .map(|k| names[k])
+            .collect();
+        let smaller = rig
+            .subset(&kept)
+            .unwrap()
+            .with_capture_volume(rig.capture_volume())
+            .unwrap();
+        let mut full = Engine::new(rig, EngineOptions::default()).unwrap();
+        let mut cut = Engine::new(&smaller, EngineOptions::default()).unwrap();
+        let mut worst = 0.0f64;
+        for s in &samples {
+            let mut v = views(&gen, s);
+            for &k in absent {
+                v[k] = MatteView::absent();
+            }
+            let present: Vec<MatteView> = v.iter().copied().filter(|m| !m.is_absent()).collect();
+            let a = full.process(&Frame::new(&v)).unwrap().to_vec();
+            let b = cut.process(&Frame::new(&present)).unwrap().to_vec();
+            assert_eq!(a.len(), b.len(), "cameras {absent:?} absent");
+            assert!(!a.is_empty(), "nobody found with cameras {absent:?} absent");
+            for (p, q) in a.iter().zip(&b) {
+                assert_eq!(p.track_id, q.track_id);
+                for (x, y) in [(&p.joints_raw, &q.joints_raw), (&p.joints, &q.joints)] {
+                    for (u, w) in x.iter().zip(y.iter()) {
+                        let d = (0..3).map(|i| (u[i] - w[i]).powi(2)).sum::<f32>().sqrt();
+                        worst = worst.max(d as f64);
+                    }
+                }
+            }
+        }
+        println!(
+            "cameras {absent:?} absent: joints within {:.4} mm of the rig without them",
+            worst * 1e3
+        );
+        assert!(worst < 1e-3, "{worst} m with cameras {absent:?} absent");
+    }
+    // Every camera absent: nobody, and no error.
+    let s = &samples[0];
+    let mut e = Engine::new(rig, EngineOptions::default()).unwrap();
+    let none = vec![MatteView::absent(); rig.len()];
+    assert!(e.process(&Frame::new(&none)).unwrap().is_empty());
+    assert!(!e.process(&Frame::new(&views(&gen, s))).unwrap().is_empty());
+}
+
 #[test]
 fn two_people_each_found_tracked_and_posed() {
     const LEN: usize = 6;

@@ -6,7 +6,7 @@ use std::ffi::c_void;
 use sdk::MatteView;
 use strum::{FromRepr, VariantArray};
 
-use crate::status::{enum_arg, invalid, null, pvh_status, Fail};
+use crate::status::{enum_arg, invalid, pvh_status, Fail};
 
 /// Pixel formats of a matte.
 #[repr(u32)]
@@ -19,10 +19,15 @@ pub enum pvh_pixel_format {
 }
 
 /// One matte for `pvh_engine_process`.
+///
+/// A camera may be absent from a frame (a dropped stream, an unusable image): set its
+/// `data` to NULL (the other fields are then not read). An absent camera abstains in the
+/// PVH and the subject search, so the frame gives what a rig without that camera would.
+/// With every camera absent the frame finds nobody.
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct pvh_matte {
-    /// First pixel of the first row.
+    /// First pixel of the first row; NULL: this camera is absent this frame.
     pub data: *const c_void,
     /// Width, pixels (the camera's).
     pub width: u32,
@@ -40,12 +45,12 @@ pub struct pvh_matte {
 /// engine uses it only within the call it was given in.
 ///
 /// # Safety
-/// `m.data` is NULL or points to at least `stride_bytes * (height - 1) + width * pixel
+/// `m.data` is NULL (absent) or points to at least `stride_bytes * (height - 1) + width * pixel
 /// size` readable bytes that stay unchanged for `'a`.
 pub(crate) unsafe fn matte_view<'a>(m: &pvh_matte, k: usize) -> Result<MatteView<'a>, Fail> {
     let here = |f: Fail| f.context(&format!("mattes[{k}]"));
     if m.data.is_null() {
-        return Err(null(&format!("mattes[{k}].data")));
+        return Ok(MatteView::absent());
     }
     if m.width == 0 || m.height == 0 {
         return Err(here(Fail(

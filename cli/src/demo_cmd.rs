@@ -419,7 +419,13 @@ fn panoptic(a: &DemoArgs, options: EngineOptions) -> CliResult {
         .collect::<pvhpose::Result<Vec<_>>>()?;
     let views_rgb: Vec<_> = images
         .iter()
-        .map(|i| pvhpose::background::RgbImage::packed(i.as_raw(), i.width(), i.height()))
+        .map(|i| {
+            Some(pvhpose::background::RgbImage::packed(
+                i.as_raw(),
+                i.width(),
+                i.height(),
+            ))
+        })
         .collect();
     let t = Instant::now();
     let people = engine.process_images(&views_rgb, &clean, None)?;
@@ -438,8 +444,9 @@ fn panoptic(a: &DemoArgs, options: EngineOptions) -> CliResult {
     // The same mattes as the engine's (same subtractor settings), for pictures and a check.
     let mut sub = BackgroundSubtractor::new(BackgroundOptions::default())?;
     let mut mattes = Vec::new();
-    for (plate, img) in clean.iter().zip(&views_rgb) {
-        mattes.push(sub.subtract_matte(plate, *img)?.0);
+    for (plate, img) in clean.iter().zip(&images) {
+        let img = pvhpose::background::RgbImage::packed(img.as_raw(), img.width(), img.height());
+        mattes.push(sub.subtract_matte(plate, img)?.0);
     }
     // No 3-D truth is bundled for this frame: check instead that the joints project onto
     // the dancer's silhouette in every camera.

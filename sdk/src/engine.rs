@@ -389,11 +389,20 @@ impl Engine {
     /// Bad input (wrong number of mattes, a matte that does not fit its camera, NaN, a
     /// box centre outside the capture volume) is an error; the engine's tracks are then
     /// left as they were and the next frame may proceed.
+    ///
+    /// Cameras may be absent ([`MatteView::absent`]): the frame is then processed as the
+    /// rig without them would process it (same capture volume). With every camera absent
+    /// the frame has nobody in it and the tracks are left as they were.
     pub fn process(&mut self, frame: &Frame<'_>) -> Result<&[Person]> {
         self.clock.begin();
         self.count = 0;
         self.front.check_mattes(frame.mattes)?;
         self.clock.lap(Stage::Pvh);
+        if frame.mattes.iter().all(|m| m.is_absent()) {
+            // No evidence at all: nobody, and the tracks wait for the next frame.
+            self.clock.finish(Stage::Lstm);
+            return Ok(&self.people[..0]);
+        }
         self.centers.clear();
         let max = self.opts.max_people;
         match frame.subjects {
@@ -428,10 +437,11 @@ impl Engine {
     }
 
     /// [`Engine::process`] on colour images: each is background-subtracted against its
-    /// camera's clean plate (both in rig order) into the engine's own matte buffers.
+    /// camera's clean plate (both in rig order) into the engine's own matte buffers. A
+    /// camera whose image is `None` is absent this frame.
     pub fn process_images(
         &mut self,
-        images: &[RgbImage<'_>],
+        images: &[Option<RgbImage<'_>>],
         plates: &[CleanPlate],
         subjects: Option<&[Point3<f64>]>,
     ) -> Result<&[Person]> {
@@ -459,8 +469,10 @@ impl Engine {
                     ),
                 });
             }
-            self.subtractor
-                .subtract(&plates[k], images[k], &mut self.bg_mattes[k])?;
+            if let Some(image) = images[k] {
+                self.subtractor
+                    .subtract(&plates[k], image, &mut self.bg_mattes[k])?;
+            }
         }
         let mattes = std::mem::take(&mut self.bg_mattes);
         let result = (|| {
@@ -469,7 +481,11 @@ impl Engine {
                 .cameras()
                 .iter()
                 .zip(&mattes)
-                .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize))
+                .zip(images)
+                .map(|((c, m), image)| match image {
+                    Some(_) => MatteView::f32(m, c.width(), c.height(), c.width() as usize),
+                    None => Ok(MatteView::absent()),
+                })
                 .collect::<Result<smallvec::SmallVec<[MatteView<'_>; 32]>>>()?;
             let frame = Frame {
                 mattes: &views,

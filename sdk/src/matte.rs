@@ -1,5 +1,6 @@
 //! Borrowed, zero-copy views of per-camera soft mattes: foreground probability per
-//! pixel, as 8-bit (0..=255 read as 0..=1) or f32 (0..=1), with any row stride.
+//! pixel, as 8-bit (0..=255 read as 0..=1) or f32 (0..=1), with any row stride; or no
+//! matte at all for a camera that is absent this frame ([`MatteView::absent`]).
 
 use crate::camera::Camera;
 use crate::error::{Error, Result};
@@ -18,6 +19,8 @@ pub enum PixelFormat {
 pub(crate) enum Data<'a> {
     U8(&'a [u8]),
     F32(&'a [f32]),
+    /// The camera delivered nothing usable this frame: it abstains.
+    Absent,
 }
 
 /// A stored pixel type.
@@ -76,6 +79,11 @@ pub(crate) fn bilinear<T: Pixel>(
 
 /// A borrowed matte. `stride` is the distance between rows in pixels (elements), at
 /// least `width`. Construction checks that the buffer holds every row.
+///
+/// Every view of a frame is optional: [`MatteView::absent`] stands for a camera that
+/// delivered nothing this frame (a dropped stream, an unusable image). An absent camera
+/// abstains everywhere, in the PVH and in the subject search, exactly as a camera that
+/// does not see a voxel: the result is that of the rig without it.
 #[derive(Clone, Copy, Debug)]
 pub struct MatteView<'a> {
     data: Data<'a>,
@@ -137,11 +145,26 @@ impl<'a> MatteView<'a> {
         })
     }
 
-    /// Width in pixels.
+    /// No matte: the camera is absent this frame and abstains (0x0 pixels).
+    pub const fn absent() -> MatteView<'static> {
+        MatteView {
+            data: Data::Absent,
+            width: 0,
+            height: 0,
+            stride: 0,
+        }
+    }
+
+    /// Whether the camera is absent this frame ([`MatteView::absent`]).
+    pub fn is_absent(&self) -> bool {
+        matches!(self.data, Data::Absent)
+    }
+
+    /// Width in pixels (0 when absent).
     pub fn width(&self) -> u32 {
         self.width
     }
-    /// Height in pixels.
+    /// Height in pixels (0 when absent).
     pub fn height(&self) -> u32 {
         self.height
     }
@@ -149,22 +172,26 @@ impl<'a> MatteView<'a> {
     pub fn stride(&self) -> usize {
         self.stride
     }
-    /// Storage format.
-    pub fn format(&self) -> PixelFormat {
+    /// Storage format (None when absent).
+    pub fn format(&self) -> Option<PixelFormat> {
         match self.data {
-            Data::U8(_) => PixelFormat::U8,
-            Data::F32(_) => PixelFormat::F32,
+            Data::U8(_) => Some(PixelFormat::U8),
+            Data::F32(_) => Some(PixelFormat::F32),
+            Data::Absent => None,
         }
     }
 
-    /// Check that this matte fits `camera`'s image size.
+    /// Check that this matte fits `camera`'s image size (an absent camera always does).
     pub fn check_fits(&self, camera: &Camera) -> Result<()> {
+        if self.is_absent() {
+            return Ok(());
+        }
         if self.width != camera.width() || self.height != camera.height() {
             return Err(Error::InvalidMatte {
                 camera: camera.name().to_owned(),
                 problem: format!(
-                    "{}x{} pixels; expected the camera's {}x{} (resize the rig with \
-                     Rig::resized if the mattes are scaled copies)",
+                    "{}x{} pixels; expected the camera's {}x{} (if the mattes are scaled \
+                     copies of the images, resize the rig by the same factor)",
                     self.width,
                     self.height,
                     camera.width(),
@@ -175,26 +202,31 @@ impl<'a> MatteView<'a> {
         Ok(())
     }
 
-    /// The probability at pixel (x, y), `None` outside the image.
+    /// The probability at pixel (x, y), `None` outside the image or when absent.
     #[inline]
     pub fn get(&self, x: u32, y: u32) -> Option<f32> {
         if x >= self.width || y >= self.height {
             return None;
         }
         let i = y as usize * self.stride + x as usize;
-        Some(match self.data {
-            Data::U8(d) => d[i] as f32 * (1.0 / 255.0),
-            Data::F32(d) => d[i],
-        })
+        match self.data {
+            Data::U8(d) => Some(d[i] as f32 * (1.0 / 255.0)),
+            Data::F32(d) => Some(d[i]),
+            Data::Absent => None,
+        }
     }
 
     /// Bilinear sample at a sub-pixel position (pixel centres at integers). Positions
-    /// are clamped to the image, so the caller decides what "outside" means.
+    /// are clamped to the image, so the caller decides what "outside" means. `None`
+    /// when absent.
     #[inline]
-    pub fn sample(&self, x: f32, y: f32) -> f32 {
+    pub fn sample(&self, x: f32, y: f32) -> Option<f32> {
         match self.data {
-            Data::U8(p) => bilinear(p, self.stride, self.width, self.height, x, y) * (1.0 / 255.0),
-            Data::F32(p) => bilinear(p, self.stride, self.width, self.height, x, y),
+            Data::U8(p) => {
+                Some(bilinear(p, self.stride, self.width, self.height, x, y) * (1.0 / 255.0))
+            }
+            Data::F32(p) => Some(bilinear(p, self.stride, self.width, self.height, x, y)),
+            Data::Absent => None,
         }
     }
 
@@ -293,11 +325,11 @@ mod tests {
         let m = MatteView::u8(&buf, 3, 2, 4).unwrap();
         assert_eq!(m.get(1, 0), Some(1.0));
         assert_eq!(m.get(3, 0), None, "the padding is not part of the image");
-        assert!((m.sample(0.5, 0.0) - 0.5).abs() < 1e-6);
-        assert!((m.sample(0.0, 0.5) - 0.5).abs() < 1e-6);
-        assert!((m.sample(2.0, 0.0)).abs() < 1e-6);
+        assert!((m.sample(0.5, 0.0).unwrap() - 0.5).abs() < 1e-6);
+        assert!((m.sample(0.0, 0.5).unwrap() - 0.5).abs() < 1e-6);
+        assert!((m.sample(2.0, 0.0).unwrap()).abs() < 1e-6);
         assert!(
-            (m.sample(9.0, 9.0) - 1.0).abs() < 1e-6,
+            (m.sample(9.0, 9.0).unwrap() - 1.0).abs() < 1e-6,
             "clamped to the corner"
         );
     }
@@ -316,7 +348,7 @@ mod tests {
             "{e}"
         );
         let m = Matte::new(4, 3, vec![0.5; 12]).unwrap();
-        assert_eq!(m.view().sample(1.5, 1.5), 0.5);
+        assert_eq!(m.view().sample(1.5, 1.5), Some(0.5));
     }
 
     #[test]

@@ -11,7 +11,9 @@
 //!
 //! **Abstention.** A camera whose image does not contain the voxel's projection (or that
 //! the voxel is behind) gives no evidence: it abstains instead of carving. A voxel seen
-//! by fewer than [`PvhOptions::min_views`] cameras is empty.
+//! by fewer than [`PvhOptions::min_views`] cameras is empty. A camera absent this frame
+//! ([`MatteView::absent`]) abstains from every voxel, so a frame with cameras absent
+//! gives the hull of the rig without them.
 //!
 //! **Empty voxels.** Occupancies below [`EMPTY_BELOW`] are set to 0 as they are
 //! computed, which also stops further sampling of that voxel.
@@ -156,6 +158,8 @@ impl Proj {
         match matte.data() {
             Data::U8(p) => self.pass_typed(rc, p, matte, 1.0 / 255.0, false, out, f),
             Data::F32(p) => self.pass_typed(rc, p, matte, 1.0, true, out, f),
+            // Absent this frame: no evidence, as for a voxel the camera does not see.
+            Data::Absent => false,
         }
     }
 
