@@ -190,6 +190,13 @@ fn capture_volume_and_locator_options() {
             },
             "invalid `max_res`: 2; expected 4..=512",
         ),
+        (
+            LocateOptions {
+                min_support: 1.5,
+                ..Default::default()
+            },
+            "invalid `min_support`: 1.5; expected a share of the cameras in [0, 1]",
+        ),
     ];
     for (opts, want) in bad {
         let e = Locator::new(&rig, b.clone(), opts).unwrap_err();

@@ -1,16 +1,42 @@
 //! Finding the people: integrators often have no tracker, so pvhpose builds a coarse
 //! PVH of the whole capture volume, labels its connected components (26-connected,
-//! occupancy above a threshold), keeps those big enough to be a person, and returns a
-//! subject-centred box for each. The demo, the evaluation and the engine all centre
-//! their grids this way, and so does the data engine when it makes training samples.
+//! occupancy above a threshold), keeps those big enough to be a person and supported by
+//! the views, and returns a subject-centred box for each. The demo, the evaluation and
+//! the engine all centre their grids this way, and so does the data engine when it makes
+//! training samples.
+//!
+//! **People of every size.** The volume floor ([`LocateOptions::min_volume`]) is set
+//! below a crouching small child's hull (about 0.02 m^3), not an adult's (0.1-0.3 m^3).
+//!
+//! **Ghosts.** A robust hull keeps voxels that a few views contradict, so where views
+//! disagree (the silhouette cones of a person continued below the floor, two people's
+//! cones crossing) it leaves components that no person makes. Such a component projects
+//! outside the silhouettes of the cameras that contradict it, and the same cameras
+//! contradict most of it. So each camera that sees a component votes: it *supports* the
+//! component when at least half of the component's voxels it sees project onto its
+//! foreground (matte at least 0.5); a camera sees it when a tenth of its voxels project
+//! into the image. A component supported by less than [`LocateOptions::min_support`] of
+//! the cameras that see it is not a person, nor one supported by fewer cameras than the
+//! hull needs plus those it may drop (`min_views + tolerate`, at most the cameras
+//! present): were every dropped view right, enough would remain. At the edge of the
+//! capture volume, where few cameras overlap, a robust hull otherwise keeps what only
+//! `min_views` rays agree on. Measured on 500 held-out frames on `ring8` through a
+//! `robust:2` hull (`tests/people.rs`): 105 frames had such a component without the
+//! check, none with it; the person was supported by 8 of 8 cameras in every frame.
 
 use nalgebra::{Point3, Vector3};
 
+use crate::camera::Camera;
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Volume};
 use crate::matte::MatteView;
 use crate::pvh::PvhBuilder;
 use crate::rig::{Aabb, Rig};
+
+/// Two subjects whose refined centres are closer than this, metres, are one person (two
+/// coarse pieces of it). Far below the distance between two people side by side, or a
+/// child crouching beside an adult (0.5 m and more).
+pub const MERGE_RADIUS: f64 = 0.3;
 
 /// Settings for [`Locator`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,8 +49,15 @@ pub struct LocateOptions {
     /// A voxel belongs to a person when its occupancy is at least this.
     pub threshold: f32,
     /// Components smaller than this (cubic metres) are noise, not people. A standing
-    /// adult's visual hull is 0.1-0.3 m^3; a hand-sized blob is under 0.005.
+    /// adult's visual hull is 0.1-0.3 m^3, a 0.9 m child crouching about 0.02 m^3; a
+    /// hand-sized blob is under 0.005.
     pub min_volume: f64,
+    /// Least share of the cameras that see a component that must support it (see the
+    /// module docs) for it to count as a person; 0 turns the support check off. A
+    /// person is backed by all or all but a few views (8 of 8 in every synthetic
+    /// frame, 27 of 29 on the bundled Panoptic frame); what a robust hull leaves where
+    /// views disagree, by half to three quarters of them.
+    pub min_support: f64,
     /// Edge of the box returned for each person, metres (the network's box).
     pub box_edge: f64,
     /// Voxels a side of the per-person refinement hull (0: no refinement). The
@@ -38,7 +71,8 @@ impl Default for LocateOptions {
             voxel: 0.1,
             max_res: 128,
             threshold: 0.5,
-            min_volume: 0.03,
+            min_volume: 0.008,
+            min_support: 0.75,
             box_edge: 2.2,
             refine_res: 32,
         }
@@ -59,6 +93,41 @@ pub struct Subject {
     pub volume: f64,
     /// Number of coarse voxels in the component.
     pub voxels: usize,
+    /// Cameras that see the component (at least a tenth of its voxels project into
+    /// their image) and, of those, how many support it (see the module docs).
+    pub support: Support,
+}
+
+/// How the views back a component: of the `seeing` cameras, `supporting` see most of it
+/// on their foreground.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Support {
+    /// Cameras that see at least a tenth of the component's voxels.
+    pub seeing: usize,
+    /// Of those, the cameras on whose foreground at least half of what they see lies.
+    pub supporting: usize,
+}
+
+impl Support {
+    /// Seeing cameras that do not support the component.
+    pub fn dissent(&self) -> usize {
+        self.seeing - self.supporting
+    }
+
+    /// The share of the seeing cameras that support it (0 when none sees it).
+    pub fn share(&self) -> f64 {
+        if self.seeing == 0 {
+            0.0
+        } else {
+            self.supporting as f64 / self.seeing as f64
+        }
+    }
+
+    /// Whether a person: at least `min_share` of the seeing cameras and `min_count`
+    /// cameras support it (`min_share` 0: always).
+    pub fn backs_a_person(&self, min_share: f64, min_count: usize) -> bool {
+        min_share == 0.0 || (self.share() >= min_share && self.supporting >= min_count)
+    }
 }
 
 impl Subject {
@@ -82,14 +151,24 @@ pub struct Locator {
     stack: Vec<u32>,
     fine: Vec<f32>,
     fine_labels: Vec<u32>,
+    /// Whether each refinement voxel lies within the coarse component's bounds.
+    fine_mark: Vec<bool>,
     /// Whether each coarse voxel's centre lies inside the capture volume.
     inside: Vec<bool>,
+    /// Voxel indices of every component of the last labelling, a run each.
+    members: Vec<u32>,
+    /// The runs in `members` of the components big enough to be people, in order.
+    kept: Vec<std::ops::Range<usize>>,
     up: Vector3<f64>,
 }
 
 /// One connected component, in voxel index space.
 struct Component {
+    /// Where its voxel indices lie in the `members` list of [`components`].
+    members: std::ops::Range<usize>,
     count: usize,
+    /// Voxels in the `mark`ed region passed to [`components`].
+    marked: usize,
     weight: f64,
     sum: Vector3<f64>,
     lo: [usize; 3],
@@ -129,21 +208,27 @@ impl Component {
             height: bounds.size().dot(&up.abs()),
             volume: self.count as f64 * v * v * v,
             voxels: self.count,
+            support: Support::default(),
         }
     }
 }
 
 /// Label the 26-connected components of `values >= threshold` on an `n^3` grid and
-/// hand each to `f`.
+/// hand each to `f`; `members` receives every component's voxel indices, one run each,
+/// and each component counts its voxels that `mark` holds (empty: none).
+#[allow(clippy::too_many_arguments)]
 fn components(
     values: &[f32],
     n: usize,
     threshold: f32,
     labels: &mut [u32],
     stack: &mut Vec<u32>,
+    members: &mut Vec<u32>,
+    mark: &[bool],
     mut f: impl FnMut(Component),
 ) {
     labels.fill(0);
+    members.clear();
     let mut next = 0u32;
     let idx = |i: usize, j: usize, k: usize| (k * n + j) * n + i;
     for start in 0..values.len() {
@@ -155,14 +240,20 @@ fn components(
         stack.push(start as u32);
         labels[start] = next;
         let mut c = Component {
+            members: members.len()..members.len(),
             count: 0,
+            marked: 0,
             weight: 0.0,
             sum: Vector3::zeros(),
             lo: [usize::MAX; 3],
             hi: [0; 3],
         };
         while let Some(q) = stack.pop() {
+            members.push(q);
             let q = q as usize;
+            if mark.get(q).copied().unwrap_or(false) {
+                c.marked += 1;
+            }
             let (i, j, k) = (q % n, (q / n) % n, q / (n * n));
             let w = values[q] as f64;
             c.count += 1;
@@ -194,8 +285,44 @@ fn components(
                 }
             }
         }
+        c.members.end = members.len();
         f(c);
     }
+}
+
+/// How `cameras` back the component of voxels `members` (see [`Support`]). Absent
+/// cameras see nothing.
+fn support(grid: &Grid, members: &[u32], cameras: &[Camera], mattes: &[MatteView<'_>]) -> Support {
+    let n = grid.res();
+    let count = members.len();
+    let mut out = Support::default();
+    for (cam, matte) in cameras.iter().zip(mattes) {
+        if matte.is_absent() {
+            continue;
+        }
+        let (mut seen, mut fg) = (0usize, 0usize);
+        for &q in members {
+            let q = q as usize;
+            let (i, j, k) = (q % n, (q / n) % n, q / (n * n));
+            let Some(px) = cam.project(&grid.voxel_center(i, j, k)) else {
+                continue;
+            };
+            if !cam.contains_pixel(px) {
+                continue;
+            }
+            seen += 1;
+            if matte.sample(px.x as f32, px.y as f32).unwrap_or(0.0) >= 0.5 {
+                fg += 1;
+            }
+        }
+        if 10 * seen >= count && seen > 0 {
+            out.seeing += 1;
+            if 2 * fg >= seen {
+                out.supporting += 1;
+            }
+        }
+    }
+    out
 }
 
 impl Locator {
@@ -230,6 +357,15 @@ impl Locator {
             return Err(Error::arg(
                 "refine_res",
                 format!("{}; expected 0 (off) to 256", opts.refine_res),
+            ));
+        }
+        if !(0.0..=1.0).contains(&opts.min_support) {
+            return Err(Error::arg(
+                "min_support",
+                format!(
+                    "{}; expected a share of the cameras in [0, 1] (0: no support check)",
+                    opts.min_support
+                ),
             ));
         }
         if opts.max_res < 4 || opts.max_res > 512 {
@@ -268,6 +404,9 @@ impl Locator {
             stack: Vec::with_capacity(1024),
             fine: vec![0.0; opts.refine_res.pow(3)],
             fine_labels: vec![0; opts.refine_res.pow(3)],
+            fine_mark: vec![false; opts.refine_res.pow(3)],
+            members: Vec::with_capacity(grid.len().max(opts.refine_res.pow(3))),
+            kept: Vec::with_capacity(64),
             up: rig.up().vector(),
         })
     }
@@ -307,31 +446,46 @@ impl Locator {
         let min_voxels = (self.opts.min_volume / (v * v * v)).ceil().max(1.0) as usize;
         let grid = self.grid;
         let up = self.up;
+        let kept = &mut self.kept;
+        kept.clear();
         components(
             &self.coarse,
             grid.res(),
             self.opts.threshold,
             &mut self.labels,
             &mut self.stack,
+            &mut self.members,
+            &[],
             |c| {
                 if c.count >= min_voxels {
+                    kept.push(c.members.clone());
                     out.push(c.subject(&grid, &up));
                 }
             },
         );
+        for (s, run) in out.iter_mut().zip(&self.kept) {
+            s.support = support(
+                &grid,
+                &self.members[run.clone()],
+                self.builder.cameras(),
+                mattes,
+            );
+        }
+        let min_support = self.opts.min_support;
+        let need = self.min_supporting(mattes);
+        out.retain(|s| s.support.backs_a_person(min_support, need));
         if self.opts.refine_res > 0 {
             for s in out.iter_mut() {
                 self.refine(mattes, s)?;
             }
-            // Two coarse pieces of one person (or two people closer than half a box)
-            // can refine onto the same hull: keep the larger of any such pair.
+            // Two coarse pieces of one person refine onto the same hull, centred within
+            // a voxel or two: keep the larger of any pair closer than MERGE_RADIUS.
             out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
-            let half = 0.5 * self.opts.box_edge;
             let mut kept = 0;
             for i in 0..out.len() {
                 if out[..kept]
                     .iter()
-                    .all(|k| (k.center - out[i].center).norm() >= half)
+                    .all(|k| (k.center - out[i].center).norm() >= MERGE_RADIUS)
                 {
                     out.swap(kept, i);
                     kept += 1;
@@ -343,13 +497,41 @@ impl Locator {
         Ok(out.len())
     }
 
-    /// Re-centre `s` on its hull at the refine resolution.
+    /// Fewest cameras that must support a person (see the module docs): the views the
+    /// hull needs plus those it may drop, so that were every dropped view right, enough
+    /// would remain; at most the cameras present.
+    fn min_supporting(&self, mattes: &[MatteView<'_>]) -> usize {
+        if self.opts.min_support == 0.0 {
+            return 0;
+        }
+        let pvh = self.builder.options();
+        let tolerate = match pvh.combine {
+            crate::pvh::Combine::Product => 0,
+            crate::pvh::Combine::Robust { tolerate } => tolerate,
+        };
+        let present = mattes.iter().filter(|m| !m.is_absent()).count();
+        (pvh.min_views + tolerate).min(present)
+    }
+
+    /// Re-centre `s` on its hull at the refine resolution: on the component there that
+    /// overlaps the coarse one most (a neighbour in the same box, a crouching child
+    /// beside an adult say, is not taken for it), the larger of equal ones.
     fn refine(&mut self, mattes: &[MatteView<'_>], s: &mut Subject) -> Result<()> {
         let n = self.opts.refine_res;
         let grid = Grid::new(s.center, self.opts.box_edge, n, *self.grid.rotation())?;
         self.fine.resize(grid.len(), 0.0);
         self.fine_labels.resize(grid.len(), 0);
+        self.fine_mark.resize(grid.len(), false);
         self.builder.build_into(&grid, mattes, &mut self.fine)?;
+        let coarse = s.bounds;
+        for k in 0..n {
+            for j in 0..n {
+                for i in 0..n {
+                    self.fine_mark[(k * n + j) * n + i] =
+                        coarse.contains(&grid.voxel_center(i, j, k));
+                }
+            }
+        }
         let mut best: Option<Component> = None;
         components(
             &self.fine,
@@ -357,14 +539,21 @@ impl Locator {
             self.opts.threshold,
             &mut self.fine_labels,
             &mut self.stack,
+            &mut self.members,
+            &self.fine_mark,
             |c| {
-                if best.as_ref().is_none_or(|b| c.count > b.count) {
+                if best
+                    .as_ref()
+                    .is_none_or(|b| (c.marked, c.count) > (b.marked, b.count))
+                {
                     best = Some(c);
                 }
             },
         );
         if let Some(c) = best {
+            let support = s.support;
             *s = c.subject(&grid, &self.up);
+            s.support = support;
         }
         Ok(())
     }
@@ -372,5 +561,30 @@ impl Locator {
     /// The box edge configured for subjects.
     pub fn box_edge(&self) -> f64 {
         self.opts.box_edge
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn support_needs_the_share_and_the_count() {
+        let s = |seeing, supporting| Support { seeing, supporting };
+        // A person: every view, or all but a few of many.
+        assert!(s(8, 8).backs_a_person(0.75, 3));
+        assert!(s(29, 27).backs_a_person(0.75, 5));
+        assert!(s(8, 6).backs_a_person(0.75, 3));
+        // What robust:2 leaves where views disagree: half to three quarters of few.
+        assert!(!s(4, 2).backs_a_person(0.75, 4));
+        assert!(!s(5, 3).backs_a_person(0.75, 4));
+        assert!(
+            !s(4, 3).backs_a_person(0.75, 4),
+            "the share holds, the count not"
+        );
+        assert!(!s(0, 0).backs_a_person(0.75, 0), "seen by nobody");
+        // 0: no check at all.
+        assert!(s(4, 0).backs_a_person(0.0, 4));
+        assert_eq!(s(29, 27).dissent(), 2);
     }
 }

@@ -285,6 +285,11 @@ impl PvhBuilder {
         &self.opts
     }
 
+    /// The rig's cameras, in rig order.
+    pub fn cameras(&self) -> &[Camera] {
+        &self.cameras
+    }
+
     /// Check mattes against the rig: one per camera, each of its camera's size.
     pub fn check_mattes(&self, mattes: &[MatteView<'_>]) -> Result<()> {
         if mattes.len() != self.cameras.len() {
