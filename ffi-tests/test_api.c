@@ -251,6 +251,23 @@ int main(int argc, char **argv) {
         expect_status(pvh_engine_options_set_max_people(o, 0), PVH_STATUS_OK, "set max people 0");
         expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "max people 0");
         expect_status(pvh_engine_options_set_max_people(o, 4), PVH_STATUS_OK, "set max people 4");
+        expect_status(pvh_engine_options_set_min_support(o, 1.5), PVH_STATUS_OK, "set min support 1.5");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "min support 1.5");
+        expect_status(pvh_engine_options_set_min_support(o, 0.75), PVH_STATUS_OK, "set min support 0.75");
+        expect_status(pvh_engine_options_set_tolerate(o, 9), PVH_STATUS_OK, "set tolerate 9");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "tolerate 9");
+        expect_status(pvh_engine_options_set_tolerate(o, 1), PVH_STATUS_OK, "set tolerate 1");
+        /* A volume floor above any person's hull: the search finds nobody. */
+        expect_status(pvh_engine_options_set_min_volume(o, 10.0), PVH_STATUS_OK, "set min volume 10");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_OK, "engine with min volume 10");
+        if (bad) {
+            expect_status(pvh_engine_process(bad, views, (size_t)cams, NULL, 0, &people), PVH_STATUS_OK,
+                          "process with min volume 10");
+            CHECK(people == 0, "%zu people above a 10 m^3 floor", people);
+            pvh_engine_free(bad);
+            bad = NULL;
+        }
+        expect_status(pvh_engine_options_set_min_volume(o, 0.008), PVH_STATUS_OK, "set min volume 0.008");
         snprintf(path, sizeof path, "%s/bad-model", argv[1]);
         expect_status(pvh_engine_options_set_model_dir(o, path), PVH_STATUS_OK, "set model dir");
         expect_status(pvh_engine_options_set_smoothing(o, false), PVH_STATUS_OK, "smoothing off");

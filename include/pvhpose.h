@@ -394,6 +394,32 @@ pvh_status pvh_engine_options_set_smoothing(struct pvh_engine_options *options, 
 pvh_status pvh_engine_options_set_max_people(struct pvh_engine_options *options,
                                              uint32_t max_people);
 
+// The subject search's volume floor, cubic metres: smaller components of the hull are
+// noise, not people (default 0.008; a 0.9 m child crouching makes about 0.02, a standing
+// adult 0.1 to 0.3). Checked by `pvh_engine_new` (finite, >= 0).
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_min_volume(struct pvh_engine_options *options,
+                                             double cubic_metres);
+
+// The least share of the cameras seeing a hull component that must support it (most of
+// what they see of it on their foreground) for it to be a person, in [0, 1] (default
+// 0.75; 0 turns the check off, and with it the rejection of the "ghosts" a robust hull
+// leaves where views disagree). Checked by `pvh_engine_new`.
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_min_support(struct pvh_engine_options *options, double share);
+
+// How the PVH combines views: 0 multiplies every view's probability; `tolerate` > 0
+// drops, per voxel, that many disagreeing views first (at most 8; the default is 1, as
+// the bundled models were trained). Checked by `pvh_engine_new`.
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_tolerate(struct pvh_engine_options *options, uint32_t tolerate);
+
 // Person `index` (0-based, below the count the last `pvh_engine_process` gave) into
 // `*person`.
 //

@@ -242,6 +242,73 @@ pub unsafe extern "C" fn pvh_engine_options_set_max_people(
     }
 }
 
+/// The subject search's volume floor, cubic metres: smaller components of the hull are
+/// noise, not people (default 0.008; a 0.9 m child crouching makes about 0.02, a standing
+/// adult 0.1 to 0.3). Checked by `pvh_engine_new` (finite, >= 0).
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_min_volume(
+    options: *mut pvh_engine_options,
+    cubic_metres: f64,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.locate.min_volume = cubic_metres;
+            Ok(())
+        })
+    }
+}
+
+/// The least share of the cameras seeing a hull component that must support it (most of
+/// what they see of it on their foreground) for it to be a person, in [0, 1] (default
+/// 0.75; 0 turns the check off, and with it the rejection of the "ghosts" a robust hull
+/// leaves where views disagree). Checked by `pvh_engine_new`.
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_min_support(
+    options: *mut pvh_engine_options,
+    share: f64,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.locate.min_support = share;
+            Ok(())
+        })
+    }
+}
+
+/// How the PVH combines views: 0 multiplies every view's probability; `tolerate` > 0
+/// drops, per voxel, that many disagreeing views first (at most 8; the default is 1, as
+/// the bundled models were trained). Checked by `pvh_engine_new`.
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_tolerate(
+    options: *mut pvh_engine_options,
+    tolerate: u32,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.combine = if tolerate == 0 {
+                sdk::Combine::Product
+            } else {
+                sdk::Combine::Robust {
+                    tolerate: tolerate as usize,
+                }
+            };
+            Ok(())
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -274,6 +341,18 @@ mod tests {
                 ..EngineOptions::default()
             };
             assert_eq!((*o).options, want);
+            for (set, field) in [
+                (pvh_engine_options_set_min_volume(o, 0.02), "min_volume"),
+                (pvh_engine_options_set_min_support(o, 0.5), "min_support"),
+                (pvh_engine_options_set_tolerate(o, 2), "tolerate"),
+            ] {
+                assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
+            }
+            assert_eq!((*o).options.locate.min_volume, 0.02);
+            assert_eq!((*o).options.locate.min_support, 0.5);
+            assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
+            pvh_engine_options_set_tolerate(o, 0);
+            assert_eq!((*o).options.combine, sdk::Combine::Product);
             assert_eq!(
                 pvh_engine_options_set_scale(std::ptr::null_mut(), 1),
                 pvh_status::PVH_STATUS_NULL_ARGUMENT

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use crate::CliResult;
 
-const EXTENSIONS: [&str; 5] = ["png", "jpg", "jpeg", "pgm", "ppm"];
+pub const EXTENSIONS: [&str; 5] = ["png", "jpg", "jpeg", "pgm", "ppm"];
 
 /// The file in `dir` for `camera`: its stem is `pattern` with `{camera}` replaced, and
 /// its extension one of png, jpg, jpeg, pgm, ppm. `None` when there is none; an error

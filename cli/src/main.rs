@@ -12,7 +12,9 @@ mod eval_cmd;
 mod images;
 mod plot;
 mod pvh_cmd;
+mod recording;
 mod render;
+mod run_cmd;
 mod synth_cmd;
 
 #[derive(Parser)]
@@ -35,6 +37,9 @@ enum Command {
     },
     /// Build a probabilistic visual hull from mattes, or from images and clean plates.
     Pvh(pvh_cmd::PvhArgs),
+    /// Run a whole recording through the engine: people.jsonl, a BVH per track, meshes
+    /// and overlays.
+    Run(run_cmd::RunArgs),
     /// Make synthetic training and evaluation samples from real motion capture.
     Synth(synth_cmd::SynthArgs),
     /// The first run: film a bundled held-out clip, run the whole pipeline, write
@@ -53,6 +58,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Calib { command } => calib_cmd::run(command),
         Command::Pvh(args) => pvh_cmd::run(args),
+        Command::Run(args) => run_cmd::run(args),
         Command::Synth(args) => synth_cmd::run(args),
         Command::Demo(args) => demo_cmd::run(args),
         Command::Eval(args) => eval_cmd::run(args),
@@ -93,6 +99,12 @@ impl From<pvhpose::Error> for CliError {
 
 impl From<pvhpose_synth::Error> for CliError {
     fn from(e: pvhpose_synth::Error) -> Self {
+        CliError::Msg(e.to_string())
+    }
+}
+
+impl From<&str> for CliError {
+    fn from(e: &str) -> Self {
         CliError::Msg(e.to_string())
     }
 }

@@ -43,6 +43,11 @@ pub struct PvhArgs {
     /// Grid centre in world metres, `X,Y,Z`; found from the mattes if omitted.
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     center: Option<Point3<f64>>,
+    /// Write only this one of the people found (0: the largest; see the list printed).
+    /// Without it each is written: to --out when there is one, else to
+    /// `<stem>_person<K>.npy` beside it.
+    #[arg(long, conflicts_with = "center")]
+    person: Option<usize>,
     /// Grid edge, metres.
     #[arg(long, default_value_t = 2.2)]
     edge: f64,
@@ -52,6 +57,12 @@ pub struct PvhArgs {
     /// How views combine: `product`, or `robust:K` to tolerate K disagreeing cameras.
     #[arg(long, default_value = "product", value_parser = parse_combine)]
     combine: Combine,
+    /// Smallest hull component that is a person, cubic metres.
+    #[arg(long, default_value_t = LocateOptions::default().min_volume)]
+    min_volume: f64,
+    /// Least share of the cameras seeing a component that must support it (0: off).
+    #[arg(long, default_value_t = LocateOptions::default().min_support)]
+    min_support: f64,
     /// Fewest cameras that must see a voxel.
     #[arg(long, default_value_t = 2)]
     min_views: usize,
@@ -234,48 +245,90 @@ pub fn run(args: PvhArgs) -> CliResult {
         threads: 2,
     };
     let builder = PvhBuilder::new(&rig, opts)?;
-    let center = match args.center {
-        Some(c) => c,
+    let centers: Vec<(Point3<f64>, PathBuf)> = match args.center {
+        Some(c) => vec![(c, args.out.clone())],
         None => {
             let mut loc = Locator::new(
                 &rig,
                 builder.clone(),
                 LocateOptions {
                     box_edge: args.edge,
+                    min_volume: args.min_volume,
+                    min_support: args.min_support,
                     ..Default::default()
                 },
             )?;
             let mut found = Vec::new();
             loc.find(&views, &mut found)?;
-            let Some(s) = found.first() else {
-                return Err("no person found in the capture volume; give --center X,Y,Z"
-                    .to_string()
-                    .into());
-            };
-            eprintln!(
-                "found {} person(s); using the largest at ({:.3}, {:.3}, {:.3}), {:.2} m tall",
-                found.len(),
-                s.center.x,
-                s.center.y,
-                s.center.z,
-                s.height
-            );
-            s.center
+            if found.is_empty() {
+                return Err(
+                    "no person found in the capture volume; give --center X,Y,Z, or \
+                     lower --min-volume or --min-support"
+                        .to_string()
+                        .into(),
+                );
+            }
+            eprintln!("found {} person(s), largest first:", found.len());
+            for (k, s) in found.iter().enumerate() {
+                eprintln!(
+                    "  person {k}: centre ({:.3}, {:.3}, {:.3}) m, {:.2} m tall, {:.3} m^3, \
+                     supported by {} of {} cameras",
+                    s.center.x,
+                    s.center.y,
+                    s.center.z,
+                    s.height,
+                    s.volume,
+                    s.support.supporting,
+                    s.support.seeing
+                );
+            }
+            match args.person {
+                Some(k) => {
+                    let s = found.get(k).ok_or_else(|| {
+                        format!(
+                            "--person {k}, but {} person(s) were found (0 to {})",
+                            found.len(),
+                            found.len() - 1
+                        )
+                    })?;
+                    vec![(s.center, args.out.clone())]
+                }
+                // One file per person: --out for a lone one, `<stem>_person<k>.npy` each
+                // for several.
+                None if found.len() == 1 => vec![(found[0].center, args.out.clone())],
+                None => found
+                    .iter()
+                    .enumerate()
+                    .map(|(k, s)| {
+                        let stem = args
+                            .out
+                            .file_stem()
+                            .map(|f| f.to_string_lossy().into_owned())
+                            .unwrap_or_default();
+                        (
+                            s.center,
+                            args.out.with_file_name(format!("{stem}_person{k}.npy")),
+                        )
+                    })
+                    .collect(),
+            }
         }
     };
-    let grid = Grid::for_rig(&rig, center, args.edge, args.res)?;
-    let t0 = std::time::Instant::now();
-    let vol = builder.build(&grid, &views)?;
-    let ms = t0.elapsed().as_secs_f64() * 1e3;
-    write_outputs(&args.out, &vol, &rig)?;
-    let occupied = vol.data.iter().filter(|v| **v >= 0.5).count();
-    println!(
-        "{}^3 PVH from {} cameras in {ms:.1} ms: {occupied} voxels >= 0.5 ({:.3} m^3); wrote {}",
-        args.res,
-        rig.len(),
-        occupied as f64 * grid.voxel_size().powi(3),
-        args.out.display()
-    );
+    for (center, out) in centers {
+        let grid = Grid::for_rig(&rig, center, args.edge, args.res)?;
+        let t0 = std::time::Instant::now();
+        let vol = builder.build(&grid, &views)?;
+        let ms = t0.elapsed().as_secs_f64() * 1e3;
+        write_outputs(&out, &vol, &rig)?;
+        let occupied = vol.data.iter().filter(|v| **v >= 0.5).count();
+        println!(
+            "{}^3 PVH from {} cameras in {ms:.1} ms: {occupied} voxels >= 0.5 ({:.3} m^3); wrote {}",
+            args.res,
+            rig.len(),
+            occupied as f64 * grid.voxel_size().powi(3),
+            out.display()
+        );
+    }
     Ok(())
 }
 

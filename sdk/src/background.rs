@@ -411,6 +411,78 @@ impl CleanPlate {
     }
 }
 
+/// Most frames [`median_plate`] takes (an odd count keeps the median a pixel value).
+pub const MAX_MEDIAN_FRAMES: usize = 63;
+
+/// A clean plate estimated from the recording itself, for users who have none: the
+/// per-pixel, per-channel median of `frames` (images of one camera, all of one size,
+/// best spread across the recording so that a person standing still somewhere is
+/// somewhere else in most of them). Where someone stands in over half the frames, the
+/// plate holds them, and the matte will miss them there. 3 to [`MAX_MEDIAN_FRAMES`]
+/// frames; an error names what was wrong.
+pub fn median_plate(camera: &str, frames: &[RgbImage<'_>]) -> Result<Vec<u8>> {
+    let bad = |problem: String| Error::InvalidImage {
+        camera: camera.to_owned(),
+        problem,
+    };
+    if !(3..=MAX_MEDIAN_FRAMES).contains(&frames.len()) {
+        return Err(bad(format!(
+            "{} frames to estimate the background from; expected 3 to {MAX_MEDIAN_FRAMES}",
+            frames.len()
+        )));
+    }
+    let (w, h) = (frames[0].width, frames[0].height);
+    for (i, f) in frames.iter().enumerate() {
+        f.check(camera, "frame for the background")?;
+        if (f.width, f.height) != (w, h) {
+            return Err(bad(format!(
+                "frame {i} for the background is {}x{}; expected {w}x{h} as the first",
+                f.width, f.height
+            )));
+        }
+    }
+    let n = frames.len();
+    let mut out = Vec::with_capacity(w as usize * h as usize * 3);
+    let mut column = [0u8; MAX_MEDIAN_FRAMES];
+    for y in 0..h as usize {
+        let rows: smallvec::SmallVec<[&[u8]; MAX_MEDIAN_FRAMES]> =
+            frames.iter().map(|f| f.row(y)).collect();
+        for x in 0..3 * w as usize {
+            for (c, r) in column.iter_mut().zip(&rows) {
+                *c = r[x];
+            }
+            let col = &mut column[..n];
+            let (_, m, _) = col.select_nth_unstable(n / 2);
+            out.push(*m);
+        }
+    }
+    Ok(out)
+}
+
+/// Why `image` cannot be a camera view, if it cannot: a solid colour (every pixel
+/// within 2 levels of the first in each channel: a placeholder frame, a covered lens, a
+/// dropped stream filled in by the recorder). Such a frame is an absent camera, not a
+/// view of an empty scene: in a matte it would carve everyone away, or (white) put a
+/// giant in the hull.
+pub fn unusable(image: &RgbImage<'_>) -> Option<String> {
+    if image.check("", "image").is_err() {
+        return Some("the buffer does not hold the image".into());
+    }
+    let first = [image.data[0], image.data[1], image.data[2]];
+    let solid = (0..image.height as usize).all(|y| {
+        image
+            .row(y)
+            .chunks_exact(3)
+            .all(|p| (0..3).all(|c| p[c].abs_diff(first[c]) <= 2))
+    });
+    solid.then(|| {
+        format!(
+            "a solid colour (RGB {}, {}, {}): a placeholder, not a view",
+            first[0], first[1], first[2]
+        )
+    })
+}
+
 /// What one call of [`BackgroundSubtractor::subtract`] measured.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BackgroundStats {
@@ -808,6 +880,42 @@ fn distance_row(
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn median_plate_removes_what_moves_and_placeholders_are_named() {
+        // Five 4x2 frames of a grey wall; a red "person" covers a different pixel in
+        // each, and frame 4 is overexposed at one pixel.
+        let mut frames = vec![vec![100u8; 4 * 2 * 3]; 5];
+        for (i, f) in frames.iter_mut().enumerate() {
+            let p = i % 4;
+            f[3 * p..3 * p + 3].copy_from_slice(&[250, 10, 10]);
+        }
+        frames[4][3 * 6] = 255;
+        let views: Vec<RgbImage> = frames.iter().map(|f| RgbImage::packed(f, 4, 2)).collect();
+        let plate = median_plate("c0", &views).unwrap();
+        assert_eq!(plate, vec![100u8; 24]);
+        let e = median_plate("c0", &views[..2]).unwrap_err();
+        assert!(e.to_string().contains("expected 3 to"), "{e}");
+        let small = vec![100u8; 3];
+        let mut mixed = views.clone();
+        mixed[2] = RgbImage::packed(&small, 1, 1);
+        let e = median_plate("c0", &mixed).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("frame 2 for the background is 1x1; expected 4x2"),
+            "{e}"
+        );
+        // A solid frame is unusable; one with a person in it is not.
+        let solid = vec![7u8; 24];
+        let why = unusable(&RgbImage::packed(&solid, 4, 2)).unwrap();
+        assert!(why.contains("solid colour (RGB 7, 7, 7)"), "{why}");
+        assert_eq!(unusable(&views[0]), None);
+        assert!(
+            unusable(&RgbImage::packed(&solid, 40, 2)).is_some(),
+            "too short a buffer"
+        );
+    }
+
     use super::*;
 
     const W: u32 = 64;

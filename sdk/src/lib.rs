@@ -25,6 +25,7 @@ pub mod backend;
 pub mod background;
 #[cfg(feature = "bundled-models")]
 pub mod bundled;
+pub mod bvh;
 pub mod calib;
 pub mod camera;
 pub mod engine;

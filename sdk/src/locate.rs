@@ -48,9 +48,10 @@ pub struct LocateOptions {
     pub max_res: usize,
     /// A voxel belongs to a person when its occupancy is at least this.
     pub threshold: f32,
-    /// Components smaller than this (cubic metres) are noise, not people. A standing
-    /// adult's visual hull is 0.1-0.3 m^3, a 0.9 m child crouching about 0.02 m^3; a
-    /// hand-sized blob is under 0.005.
+    /// Components smaller than this (cubic metres) are noise, not people, in the coarse
+    /// hull and (with refinement) in the refined one. A standing adult's visual hull is
+    /// 0.1-0.3 m^3, a 0.9 m child crouching about 0.02 m^3; a hand-sized blob is under
+    /// 0.005.
     pub min_volume: f64,
     /// Least share of the cameras that see a component that must support it (see the
     /// module docs) for it to count as a person; 0 turns the support check off. A
@@ -478,6 +479,10 @@ impl Locator {
             for s in out.iter_mut() {
                 self.refine(mattes, s)?;
             }
+            // The coarse hull is blobby: a fragment of a broken hull can pass the floor
+            // there and not at the refined resolution.
+            let floor = self.opts.min_volume;
+            out.retain(|s| s.volume >= floor);
             // Two coarse pieces of one person refine onto the same hull, centred within
             // a voxel or two: keep the larger of any pair closer than MERGE_RADIUS.
             out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
