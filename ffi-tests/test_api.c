@@ -258,6 +258,7 @@ int main(int argc, char **argv) {
         expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "tolerate 9");
         expect_status(pvh_engine_options_set_tolerate(o, 1), PVH_STATUS_OK, "set tolerate 1");
         /* A volume floor above any person's hull: the search finds nobody. */
+        expect_status(pvh_engine_options_set_max_volume(o, 20.0), PVH_STATUS_OK, "set max volume 20");
         expect_status(pvh_engine_options_set_min_volume(o, 10.0), PVH_STATUS_OK, "set min volume 10");
         expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_OK, "engine with min volume 10");
         if (bad) {
@@ -268,6 +269,9 @@ int main(int argc, char **argv) {
             bad = NULL;
         }
         expect_status(pvh_engine_options_set_min_volume(o, 0.008), PVH_STATUS_OK, "set min volume 0.008");
+        expect_status(pvh_engine_options_set_max_volume(o, 0.001), PVH_STATUS_OK, "set max volume 0.001");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "max volume below the floor");
+        expect_status(pvh_engine_options_set_max_volume(o, 1.0), PVH_STATUS_OK, "set max volume 1");
         snprintf(path, sizeof path, "%s/bad-model", argv[1]);
         expect_status(pvh_engine_options_set_model_dir(o, path), PVH_STATUS_OK, "set model dir");
         expect_status(pvh_engine_options_set_smoothing(o, false), PVH_STATUS_OK, "smoothing off");

@@ -403,6 +403,15 @@ pvh_status pvh_engine_options_set_max_people(struct pvh_engine_options *options,
 pvh_status pvh_engine_options_set_min_volume(struct pvh_engine_options *options,
                                              double cubic_metres);
 
+// The subject search's volume ceiling, cubic metres: larger components are hulls the
+// views barely constrain, not people (default 1.0; a standing adult's hull is at most
+// about 0.3). Checked by `pvh_engine_new` (finite, above the floor).
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_max_volume(struct pvh_engine_options *options,
+                                             double cubic_metres);
+
 // The least share of the cameras seeing a hull component that must support it (most of
 // what they see of it on their foreground) for it to be a person, in [0, 1] (default
 // 0.75; 0 turns the check off, and with it the rejection of the "ghosts" a robust hull

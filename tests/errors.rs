@@ -192,6 +192,13 @@ fn capture_volume_and_locator_options() {
         ),
         (
             LocateOptions {
+                max_volume: 0.001,
+                ..Default::default()
+            },
+            "invalid `max_volume`: 0.001; expected cubic metres above min_volume (0.008)",
+        ),
+        (
+            LocateOptions {
                 min_support: 1.5,
                 ..Default::default()
             },

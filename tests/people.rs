@@ -243,10 +243,10 @@ fn an_adult_lying_on_the_floor_is_found() {
 }
 
 /// Frames with a component that is no person, and frames where the person was missed,
-/// over held-out frames through a `robust:2` hull, with `min_support`.
-fn ghosts(samples: &[Sample], rig: &Rig, min_support: f64) -> (usize, usize) {
+/// over held-out frames through a hull tolerating `tolerate` views, with `min_support`.
+fn ghosts(samples: &[Sample], rig: &Rig, tolerate: usize, min_support: f64) -> (usize, usize) {
     let opts = FrontOptions {
-        combine: Combine::Robust { tolerate: 2 },
+        combine: Combine::Robust { tolerate },
         locate: LocateOptions {
             min_support,
             ..Default::default()
@@ -271,7 +271,7 @@ fn ghosts(samples: &[Sample], rig: &Rig, min_support: f64) -> (usize, usize) {
 }
 
 #[test]
-fn no_ghost_over_a_held_out_run_with_two_tolerated_views() {
+fn no_ghost_over_a_held_out_run_with_one_or_two_tolerated_views() {
     const FRAMES: usize = 500;
     let rig = rigs::preset("ring8").unwrap();
     let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
@@ -282,8 +282,17 @@ fn no_ghost_over_a_held_out_run_with_two_tolerated_views() {
     };
     let gen = Generator::new(&rig, clips, Split::TestUnseen, 5, cfg).unwrap();
     let samples = dataset::make_range(&gen, 0..FRAMES as u64, true).unwrap();
-    let (off_ghosts, off_missed) = ghosts(&samples, gen.rig(), 0.0);
-    let (on_ghosts, on_missed) = ghosts(&samples, gen.rig(), LocateOptions::default().min_support);
+    let on = LocateOptions::default().min_support;
+    let (off_ghosts, off_missed) = ghosts(&samples, gen.rig(), 2, 0.0);
+    let (on_ghosts, on_missed) = ghosts(&samples, gen.rig(), 2, on);
+    let (one_off, _) = ghosts(&samples, gen.rig(), 1, 0.0);
+    let (one_on, one_missed) = ghosts(&samples, gen.rig(), 1, on);
+    println!(
+        "robust:1 (the default) over the same frames: ghosts in {one_off} frames without the \
+         check, {one_on} with it; missed {one_missed}"
+    );
+    assert_eq!(one_on, 0);
+    assert!(one_missed <= FRAMES / 100, "missed {one_missed}");
     println!(
         "robust:2 over {FRAMES} held-out frames: ghosts in {off_ghosts} frames without the \
          support check, {on_ghosts} with it; missed {off_missed} / {on_missed}"

@@ -262,6 +262,26 @@ pub unsafe extern "C" fn pvh_engine_options_set_min_volume(
     }
 }
 
+/// The subject search's volume ceiling, cubic metres: larger components are hulls the
+/// views barely constrain, not people (default 1.0; a standing adult's hull is at most
+/// about 0.3). Checked by `pvh_engine_new` (finite, above the floor).
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_max_volume(
+    options: *mut pvh_engine_options,
+    cubic_metres: f64,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.locate.max_volume = cubic_metres;
+            Ok(())
+        })
+    }
+}
+
 /// The least share of the cameras seeing a hull component that must support it (most of
 /// what they see of it on their foreground) for it to be a person, in [0, 1] (default
 /// 0.75; 0 turns the check off, and with it the rejection of the "ghosts" a robust hull
@@ -344,12 +364,14 @@ mod tests {
             for (set, field) in [
                 (pvh_engine_options_set_min_volume(o, 0.02), "min_volume"),
                 (pvh_engine_options_set_min_support(o, 0.5), "min_support"),
+                (pvh_engine_options_set_max_volume(o, 2.0), "max_volume"),
                 (pvh_engine_options_set_tolerate(o, 2), "tolerate"),
             ] {
                 assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
             }
             assert_eq!((*o).options.locate.min_volume, 0.02);
             assert_eq!((*o).options.locate.min_support, 0.5);
+            assert_eq!((*o).options.locate.max_volume, 2.0);
             assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
             pvh_engine_options_set_tolerate(o, 0);
             assert_eq!((*o).options.combine, sdk::Combine::Product);

@@ -60,6 +60,9 @@ pub struct PvhArgs {
     /// Smallest hull component that is a person, cubic metres.
     #[arg(long, default_value_t = LocateOptions::default().min_volume)]
     min_volume: f64,
+    /// Largest hull component that is a person, cubic metres.
+    #[arg(long, default_value_t = LocateOptions::default().max_volume)]
+    max_volume: f64,
     /// Least share of the cameras seeing a component that must support it (0: off).
     #[arg(long, default_value_t = LocateOptions::default().min_support)]
     min_support: f64,
@@ -254,6 +257,7 @@ pub fn run(args: PvhArgs) -> CliResult {
                 LocateOptions {
                     box_edge: args.edge,
                     min_volume: args.min_volume,
+                    max_volume: args.max_volume,
                     min_support: args.min_support,
                     ..Default::default()
                 },

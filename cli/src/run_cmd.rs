@@ -67,6 +67,9 @@ pub struct RunArgs {
     /// Smallest hull component that is a person, cubic metres.
     #[arg(long, default_value_t = LocateOptions::default().min_volume)]
     min_volume: f64,
+    /// Largest hull component that is a person, cubic metres.
+    #[arg(long, default_value_t = LocateOptions::default().max_volume)]
+    max_volume: f64,
     /// Least share of the cameras seeing a component that must support it (0: off).
     #[arg(long, default_value_t = LocateOptions::default().min_support)]
     min_support: f64,
@@ -219,6 +222,7 @@ pub fn run(a: RunArgs) -> CliResult {
         max_people: a.max_people,
         locate: LocateOptions {
             min_volume: a.min_volume,
+            max_volume: a.max_volume,
             min_support: a.min_support,
             ..Default::default()
         },
@@ -403,10 +407,13 @@ pub fn run(a: RunArgs) -> CliResult {
             s[s.len() - 1].0
         );
     }
+    let bg = match source {
+        Source::Images { .. } => format!(", background {:.1}", per(totals.background)),
+        Source::Mattes(_) => String::new(),
+    };
     println!(
-        "fps per stage: read {:.1}, background {:.1}, pvh {:.1}, locate {:.1}, network {:.1}, lstm {:.1}; engine {:.1}, overall {:.1}",
+        "fps per stage: read {:.1}{bg}, pvh {:.1}, locate {:.1}, network {:.1}, lstm {:.1}; engine {:.1}, overall {:.1}",
         per(totals.read),
-        per(totals.background),
         per(e.pvh),
         per(e.locate),
         per(e.network),

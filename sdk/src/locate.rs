@@ -53,6 +53,13 @@ pub struct LocateOptions {
     /// 0.1-0.3 m^3, a 0.9 m child crouching about 0.02 m^3; a hand-sized blob is under
     /// 0.005.
     pub min_volume: f64,
+    /// Components larger than this (cubic metres, refined when refinement is on) are
+    /// not a person: a standing adult's hull is at most about 0.3 m^3, and a few people
+    /// touching stay under 1. What is larger is a hull that the views barely constrain:
+    /// at the edge of the capture volume, where only a few cameras overlap, a robust hull
+    /// keeps metres of what they agree on (1.1 to 2.6 m^3 in the frames of
+    /// `tests/people.rs`), and one camera with an all-foreground matte supports it.
+    pub max_volume: f64,
     /// Least share of the cameras that see a component that must support it (see the
     /// module docs) for it to count as a person; 0 turns the support check off. A
     /// person is backed by all or all but a few views (8 of 8 in every synthetic
@@ -73,6 +80,7 @@ impl Default for LocateOptions {
             max_res: 128,
             threshold: 0.5,
             min_volume: 0.008,
+            max_volume: 1.0,
             min_support: 0.75,
             box_edge: 2.2,
             refine_res: 32,
@@ -360,6 +368,15 @@ impl Locator {
                 format!("{}; expected 0 (off) to 256", opts.refine_res),
             ));
         }
+        if !(opts.max_volume.is_finite() && opts.max_volume > opts.min_volume) {
+            return Err(Error::arg(
+                "max_volume",
+                format!(
+                    "{}; expected cubic metres above min_volume ({})",
+                    opts.max_volume, opts.min_volume
+                ),
+            ));
+        }
         if !(0.0..=1.0).contains(&opts.min_support) {
             return Err(Error::arg(
                 "min_support",
@@ -498,6 +515,8 @@ impl Locator {
             }
             out.truncate(kept);
         }
+        let ceiling = self.opts.max_volume;
+        out.retain(|s| s.volume <= ceiling);
         out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
         Ok(out.len())
     }
