@@ -137,6 +137,10 @@ int main(int argc, char **argv) {
         CHECK(person.track_id == track, "track id changed");
         CHECK(person.smoothed, "smoothing is on");
         CHECK(person.volume_res == 64 && person.volume != NULL, "volume %u", person.volume_res);
+        /* The views back a good estimate: its limbs lie inside the silhouettes. */
+        CHECK(person.quality > 0.5f && person.quality <= 1.0f, "quality %f", (double)person.quality);
+        CHECK(person.joint_quality[0] >= 0.0f && person.joint_quality[0] <= 1.0f, "pelvis quality %f",
+              (double)person.joint_quality[0]);
         for (i = 0; i < 26; i++) {
             double dx = person.joints[3 * i] - truth[3 * i], dy = person.joints[3 * i + 1] - truth[3 * i + 1],
                    dz = person.joints[3 * i + 2] - truth[3 * i + 2];

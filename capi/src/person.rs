@@ -31,10 +31,16 @@ pub struct pvh_person {
     pub volume: *const f32,
     /// Row-major 4x4 map from homogeneous voxel indices (i, j, k, 1) to world metres.
     pub volume_to_world: [f64; 16],
+    /// How far the views back `joints`, in [0, 1]: the mean silhouette support of the
+    /// limbs (the mattes read along every bone in every camera present), from the data
+    /// alone; low values flag frames to distrust.
+    pub quality: f32,
+    /// The same per joint (the bones meeting there).
+    pub joint_quality: [f32; 26],
 }
 
 // The C struct's pose arrays are the SDK's joint count (`PVH_NUM_JOINTS` in the header).
-const _: () = assert!(NUM_JOINTS * 3 == 78);
+const _: () = assert!(NUM_JOINTS * 3 == 78 && NUM_JOINTS == 26);
 
 /// Person `index` of the engine's last frame, or `PVH_STATUS_OUT_OF_RANGE`.
 pub(crate) fn person_at(e: &pvh_engine, index: usize) -> Result<&Person, Fail> {
@@ -91,6 +97,8 @@ pub unsafe extern "C" fn pvh_engine_person(
             volume_res: p.volume_grid.res() as u32,
             volume: p.volume().as_ptr(),
             volume_to_world: t,
+            quality: p.quality,
+            joint_quality: p.joint_quality,
         };
         Ok(())
     })

@@ -313,6 +313,18 @@ pub struct Row {
     /// With the LSTM.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub per_frame_lstm_mm: Option<Vec<Option<f64>>>,
+    /// The engine's quality figure of the estimate (`Person::quality`) per frame; null
+    /// where missed.
+    pub per_frame_quality: Vec<Option<f64>>,
+    /// Spearman's rank correlation of the per-frame quality with the per-frame error of
+    /// the same estimate (with the LSTM when it runs); negative: lower quality, larger
+    /// error.
+    pub quality_rank_correlation: f64,
+    /// Frames whose error exceeds 100 mm.
+    pub frames_over_100mm: usize,
+    /// Of those, the share among the lowest-scored 10 % of frames (None: no such frame).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quality_low10_share_over_100mm: Option<f64>,
     /// Seconds in the engine (`Engine::process`), all frames.
     pub engine_seconds: f64,
     /// Milliseconds per frame in the engine.
@@ -443,6 +455,7 @@ struct RowState {
     actions: BTreeMap<String, ActionSums>,
     per_frame: Vec<Option<f64>>,
     per_frame_lstm: Vec<Option<f64>>,
+    per_frame_quality: Vec<Option<f64>>,
     frames: usize,
     missed: usize,
     extra: usize,
@@ -465,6 +478,18 @@ fn round2(v: f64) -> f64 {
 impl RowState {
     fn finish(self, split: &SplitRun, with_lstm: bool) -> Row {
         let lstm = |v: f64| with_lstm.then_some(v);
+        // The quality scores `joints`: the LSTM's when it runs.
+        let errors = if with_lstm {
+            &self.per_frame_lstm
+        } else {
+            &self.per_frame
+        };
+        let (q, e): (Vec<f64>, Vec<f64>) = self
+            .per_frame_quality
+            .iter()
+            .zip(errors)
+            .filter_map(|(q, e)| Some(((*q)?, (*e)?)))
+            .unzip();
         let vn = self.vol_n.max(1) as f64;
         let (mse_net, mse_tri) = (self.mse_net / vn, self.mse_tri / vn);
         let nan_if_empty = |v: f64| if self.vol_n == 0 { f64::NAN } else { v };
@@ -515,6 +540,10 @@ impl RowState {
                     )
                 })
                 .collect(),
+            quality_rank_correlation: round2(metrics::spearman(&q, &e) * 100.0) / 100.0,
+            frames_over_100mm: e.iter().filter(|v| **v > 100.0).count(),
+            quality_low10_share_over_100mm: metrics::share_flagged(&q, &e, 100.0, 0.1),
+            per_frame_quality: self.per_frame_quality,
             per_frame_mm: self.per_frame,
             per_frame_lstm_mm: with_lstm.then_some(self.per_frame_lstm),
             engine_seconds: self.secs,
@@ -596,6 +625,7 @@ fn process_frame(
         row.extra += people.len();
         row.per_frame.push(None);
         row.per_frame_lstm.push(None);
+        row.per_frame_quality.push(None);
         return Ok(());
     };
     row.extra += people.len().saturating_sub(1);
@@ -604,6 +634,8 @@ fn process_frame(
             row.breaks += 1;
         }
     }
+    row.per_frame_quality
+        .push(Some((person.quality as f64 * 1e4).round() / 1e4));
     let raw = PoseFrame::of(&person.joints_raw, &s.joints_world);
     row.raw.add(&raw);
     row.per_frame.push(Some(round2(raw.mpjpe * 1000.0)));
@@ -724,6 +756,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                     actions: BTreeMap::new(),
                     per_frame: Vec::with_capacity(cfg.frames),
                     per_frame_lstm: Vec::with_capacity(cfg.frames),
+                    per_frame_quality: Vec::with_capacity(cfg.frames),
                     frames: 0,
                     missed: 0,
                     extra: 0,
@@ -958,6 +991,22 @@ pub fn markdown(r: &Report) -> String {
                 }
             }
         }
+    }
+    o += "\nQuality figure (`Person::quality`, the limbs' silhouette support, from the data \
+          alone) against the error of the same estimate: rank correlation (negative: lower \
+          figure, larger error), and the share of the frames above 100 mm that fall among the \
+          lowest-scored 10 %:\n\n| model | split | boxes | rank correlation | frames > 100 mm | \
+          of those in the lowest 10 % |\n|---|---|---|---|---|---|\n";
+    for x in &r.rows {
+        o += &format!(
+            "| x{} | {} | {} | {:.2} | {} | {} |\n",
+            x.scale,
+            x.data,
+            x.boxes.name(),
+            x.quality_rank_correlation,
+            x.frames_over_100mm,
+            pct(x.quality_low10_share_over_100mm)
+        );
     }
     o += "\nTimes: ";
     let t: Vec<String> = r

@@ -143,8 +143,82 @@ pub fn h36m17(pose: &pvhpose::skeleton::Pose) -> [[f32; 3]; 17] {
     pvhpose::skeleton::to_h36m17(pose)
 }
 
+/// Ranks of `v` from 1, ties sharing their mean rank.
+fn ranks(v: &[f64]) -> Vec<f64> {
+    let mut idx: Vec<usize> = (0..v.len()).collect();
+    idx.sort_by(|&a, &b| v[a].total_cmp(&v[b]));
+    let mut r = vec![0.0; v.len()];
+    let mut i = 0;
+    while i < idx.len() {
+        let mut j = i;
+        while j + 1 < idx.len() && v[idx[j + 1]] == v[idx[i]] {
+            j += 1;
+        }
+        let mean = (i + j) as f64 / 2.0 + 1.0;
+        for &k in &idx[i..=j] {
+            r[k] = mean;
+        }
+        i = j + 1;
+    }
+    r
+}
+
+/// Spearman's rank correlation of `a` and `b` (the Pearson correlation of their ranks);
+/// NaN for fewer than 3 pairs or a constant series.
+pub fn spearman(a: &[f64], b: &[f64]) -> f64 {
+    if a.len() != b.len() || a.len() < 3 {
+        return f64::NAN;
+    }
+    let (ra, rb) = (ranks(a), ranks(b));
+    let n = a.len() as f64;
+    let (ma, mb) = (ra.iter().sum::<f64>() / n, rb.iter().sum::<f64>() / n);
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in ra.iter().zip(&rb) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma) * (x - ma);
+        sbb += (y - mb) * (y - mb);
+    }
+    sab / (saa * sbb).sqrt()
+}
+
+/// Of the frames whose `error` exceeds `over`, the share whose `score` is among the
+/// lowest `fraction` of all frames' scores (None when no frame exceeds `over`). Ties
+/// at the cut count as low.
+pub fn share_flagged(score: &[f64], error: &[f64], over: f64, fraction: f64) -> Option<f64> {
+    let bad: Vec<usize> = (0..error.len()).filter(|&i| error[i] > over).collect();
+    if bad.is_empty() || score.is_empty() {
+        return None;
+    }
+    let mut sorted = score.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let k = ((fraction * score.len() as f64).ceil() as usize).clamp(1, score.len());
+    let cut = sorted[k - 1];
+    let flagged = bad.iter().filter(|&&i| score[i] <= cut).count();
+    Some(flagged as f64 / bad.len() as f64)
+}
+
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn rank_statistics() {
+        // A monotone relation is +-1 whatever its shape; ties share ranks.
+        let a = [1.0, 2.0, 3.0, 4.0, 5.0];
+        assert!((spearman(&a, &[1.0, 4.0, 9.0, 16.0, 100.0]) - 1.0).abs() < 1e-12);
+        assert!((spearman(&a, &[5.0, 4.0, 3.0, 2.0, 1.0]) + 1.0).abs() < 1e-12);
+        assert_eq!(ranks(&[3.0, 1.0, 3.0]), vec![2.5, 1.0, 2.5]);
+        // Numbers worked by hand: ranks (1,2,3,4) and (2,1,4,3) give 0.6.
+        assert!((spearman(&[1.0, 2.0, 3.0, 4.0], &[2.0, 1.0, 4.0, 3.0]) - 0.6).abs() < 1e-12);
+        assert!(spearman(&[1.0, 2.0], &[1.0, 2.0]).is_nan());
+        // Ten frames; the two bad ones score lowest and second lowest: with the lowest
+        // 10 % (one frame) flagged, one of the two is caught.
+        let score = [0.9, 0.1, 0.8, 0.2, 0.7, 0.9, 0.8, 0.95, 0.85, 0.6];
+        let error = [20.0, 150.0, 30.0, 120.0, 40.0, 20.0, 25.0, 10.0, 30.0, 60.0];
+        assert_eq!(share_flagged(&score, &error, 100.0, 0.1), Some(0.5));
+        assert_eq!(share_flagged(&score, &error, 100.0, 0.2), Some(1.0));
+        assert_eq!(share_flagged(&score, &error, 500.0, 0.1), None);
+    }
+
     use super::*;
 
     #[test]

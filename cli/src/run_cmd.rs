@@ -312,6 +312,8 @@ pub fn run(a: RunArgs) -> CliResult {
                     "joints": p.joints,
                     "joints_raw": p.joints_raw,
                     "joints_smoothed": p.joints_smoothed,
+                    "quality": p.quality,
+                    "joint_quality": p.joint_quality,
                     "box": {
                         "center_m": [p.grid.center().x, p.grid.center().y, p.grid.center().z],
                         "edge_m": p.grid.edge(),

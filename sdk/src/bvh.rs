@@ -58,15 +58,14 @@ fn frame_from(a: &Vector3<f64>, b: &Vector3<f64>) -> Option<Rotation3<f64>> {
     ])))
 }
 
-/// Per frame and joint, the joint's frame in BVH space (see the module docs), and the
-/// poses in BVH space.
-fn solve(
-    poses: &[Pose],
-    to_bvh: &Rotation3<f64>,
-) -> (
+/// Per frame and joint: the joint's frame, and its position, in BVH space.
+type Solved = (
     Vec<[Rotation3<f64>; NUM_JOINTS]>,
     Vec<[Vector3<f64>; NUM_JOINTS]>,
-) {
+);
+
+/// The joints' frames (see the module docs) and positions in BVH space.
+fn solve(poses: &[Pose], to_bvh: &Rotation3<f64>) -> Solved {
     let pts: Vec<[Vector3<f64>; NUM_JOINTS]> = poses
         .iter()
         .map(|p| std::array::from_fn(|j| to_bvh * v(p[j])))

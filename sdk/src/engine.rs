@@ -169,6 +169,11 @@ pub struct Person {
     pub joints_raw: Pose,
     /// The LSTM's pose, world metres (None with smoothing off).
     pub joints_smoothed: Option<Pose>,
+    /// How far the views back [`Person::joints`], in [0, 1]: the silhouette support of
+    /// the limbs ([`crate::quality`]), from the data alone.
+    pub quality: f32,
+    /// The same per joint (of the bones meeting there).
+    pub joint_quality: [f32; NUM_JOINTS],
     /// The network's input box: 32^3 over [`EngineOptions::locate`]'s box edge.
     pub grid: Grid,
     /// The volume's grid: the same box at (32 x scale)^3.
@@ -308,6 +313,8 @@ impl Engine {
                     joints: [[0.0; 3]; NUM_JOINTS],
                     joints_raw: [[0.0; 3]; NUM_JOINTS],
                     joints_smoothed: None,
+                    quality: 0.0,
+                    joint_quality: [0.0; NUM_JOINTS],
                     grid: unused,
                     volume_grid: unused.with_res(out_res)?,
                     input: vec![0.0; INPUT_RES.pow(3)],
@@ -430,6 +437,12 @@ impl Engine {
         );
         for p in 0..n {
             self.smooth(p)?;
+            let person = &mut self.people[p];
+            (person.quality, person.joint_quality) = crate::quality::silhouette_support(
+                self.front.pvh().cameras(),
+                frame.mattes,
+                &person.joints,
+            );
         }
         self.clock.finish(Stage::Lstm);
         self.count = n;

@@ -38,6 +38,7 @@ pub mod matte;
 pub mod mesh;
 pub mod model;
 pub mod pvh;
+pub mod quality;
 pub mod resample;
 pub mod rig;
 pub mod skeleton;
