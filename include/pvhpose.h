@@ -234,6 +234,12 @@ typedef struct pvh_person {
   const float *volume;
   // Row-major 4x4 map from homogeneous voxel indices (i, j, k, 1) to world metres.
   double volume_to_world[16];
+  // How far the views back `joints`, in [0, 1]: the mean silhouette support of the
+  // limbs (the mattes read along every bone in every camera present), from the data
+  // alone; low values flag frames to distrust.
+  float quality;
+  // The same per joint (the bones meeting there).
+  float joint_quality[26];
 } pvh_person;
 
 // One camera for `pvh_rig_new`: OpenCV pinhole, world-to-camera `x_c = R X_w + t`,

@@ -56,12 +56,12 @@ fn crouched(pose: &Pose, scale: f64, at: Point3<f64>, squat: f64, lean: f64) -> 
     let turn = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(left), -lean);
     let new_pelvis = v(out[0]) - Vector3::z() * drop;
     let legs = [18usize, 19, 20, 21, 22, 23, 24, 25];
-    for j in 0..out.len() {
+    for (j, o) in out.iter_mut().enumerate() {
         if legs.contains(&j) {
             continue;
         }
-        let p = v(out[j]) - Vector3::z() * drop - new_pelvis;
-        put(&mut out[j], turn * p + new_pelvis);
+        let p = v(*o) - Vector3::z() * drop - new_pelvis;
+        put(o, turn * p + new_pelvis);
     }
     for (hip, knee, ankle) in [
         (Joint::LHip, Joint::LKnee, Joint::LAnkle),

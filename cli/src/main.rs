@@ -16,6 +16,7 @@ mod recording;
 mod render;
 mod run_cmd;
 mod synth_cmd;
+mod video;
 
 #[derive(Parser)]
 #[command(

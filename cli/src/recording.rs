@@ -76,6 +76,11 @@ impl Pattern {
             .is_some_and(|e| EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
     }
 
+    /// Whether the pattern has a frame number.
+    pub fn numbers_frames(&self) -> bool {
+        self.frame.is_some()
+    }
+
     /// The name for `camera` and `frame`, relative to the recording's folder.
     pub fn name(&self, camera: &str, frame: u64) -> String {
         match &self.frame {

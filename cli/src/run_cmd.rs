@@ -21,6 +21,7 @@ use pvhpose::{Frame, MatteView, Rig};
 use crate::calib_cmd::LoadArgs;
 use crate::pvh_cmd::{fit_rig, parse_combine, ImageFile};
 use crate::recording::{parse_frames, FrameRange, Pattern};
+use crate::video::{self, VideoReader};
 use crate::{images, render, CliResult};
 
 /// Frames taken for a background estimated from the recording.
@@ -51,7 +52,9 @@ pub struct RunArgs {
     #[arg(long, default_value = "{camera}")]
     background_pattern: String,
     /// File name of a camera's frame: `{camera}` is its name, `{frame}` (or
-    /// `{frame:06}`, zero-padded) the frame number; the extension may be left out.
+    /// `{frame:06}`, zero-padded) the frame number; the extension may be left out. A
+    /// video per camera (`{camera}.mp4`; also mov, avi, mkv, webm, m4v) is read through
+    /// the `ffmpeg` program.
     #[arg(long, default_value = "{camera}/{frame:06}")]
     pattern: String,
     /// Frames to run: `A..B` (both included), `A..`, `..B` or one frame.
@@ -149,10 +152,39 @@ pub fn run(a: RunArgs) -> CliResult {
         first: 0,
         last: u64::MAX,
     });
+    let video = video::is_video(&a.pattern);
+    if video && pattern.numbers_frames() {
+        return Err(format!(
+            "--pattern `{}` names video files, one per camera: leave `{{frame}}` out (for \
+             example `{{camera}}.mp4`)",
+            a.pattern
+        )
+        .into());
+    }
+    // Per camera with a video: its size and frame count.
+    let mut probed: Vec<Option<(u32, u32, Option<u64>)>> = vec![None; full.len()];
+    if video {
+        for (k, c) in full.cameras().iter().enumerate() {
+            let path = dir.join(pattern.name(c.name(), 0));
+            if path.is_file() {
+                probed[k] = Some(video::probe(&path)?);
+            }
+        }
+    }
     let per_camera: Vec<BTreeSet<u64>> = full
         .cameras()
         .iter()
-        .map(|c| {
+        .enumerate()
+        .map(|(k, c)| {
+            if video {
+                return match probed[k] {
+                    Some((_, _, Some(n))) => (0..n).filter(|f| range.contains(*f)).collect(),
+                    // A container that does not say: up to --frames' last, at most a day
+                    // at 60 fps; frames past the end are absent.
+                    Some((_, _, None)) => (range.first..=range.last.min(5_184_000)).collect(),
+                    None => BTreeSet::new(),
+                };
+            }
             pattern
                 .frames(&dir, c.name())
                 .into_iter()
@@ -196,16 +228,37 @@ pub fn run(a: RunArgs) -> CliResult {
     let mut sized = Vec::new();
     for name in &have {
         let k = full.index_of(name).unwrap_or(0);
+        let cam = full.camera(name).ok_or("camera vanished")?;
+        if let Some((w, h, _)) = probed[k] {
+            sized.push(ImageFile::new(cam, w, h, dir.join(pattern.name(name, 0))));
+            continue;
+        }
         let f = *per_camera[k].iter().next().unwrap_or(&0);
         let Some(path) = pattern.find(&dir, name, f) else {
             continue;
         };
         let (w, h) =
             image::image_dimensions(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let cam = full.camera(name).ok_or("camera vanished")?;
         sized.push(ImageFile::new(cam, w, h, path));
     }
     let rig = fit_rig(&full, &sized)?;
+    let mut videos: Option<Vec<VideoReader>> = if video {
+        Some(
+            rig.cameras()
+                .iter()
+                .map(|c| {
+                    VideoReader::open(
+                        &dir.join(pattern.name(c.name(), 0)),
+                        c.width(),
+                        c.height(),
+                        a.mattes.is_some(),
+                    )
+                })
+                .collect::<CliResult<Vec<_>>>()?,
+        )
+    } else {
+        None
+    };
     let source = match (&a.mattes, &a.images) {
         (Some(d), _) => Source::Mattes(d.clone()),
         (None, Some(d)) => Source::Images {
@@ -255,12 +308,28 @@ pub fn run(a: RunArgs) -> CliResult {
     let mut tracks: BTreeMap<u64, Vec<(u64, Pose)>> = BTreeMap::new();
     let mut totals = Totals::default();
     let (mut with_people, mut most, mut no_views) = (0usize, 0usize, 0usize);
+    let mut processed = 0usize;
     let mut contact: Vec<image::RgbImage> = Vec::new();
     let t_run = Instant::now();
     let result = (|| -> CliResult {
         for &f in &frames {
+            if videos
+                .as_ref()
+                .is_some_and(|v| v.iter().all(VideoReader::ended))
+            {
+                break;
+            }
+            processed += 1;
             let t0 = Instant::now();
-            let inputs = read_frame(&rig, &source, &pattern, f, &mut warned, &bar);
+            let inputs = read_frame(
+                &rig,
+                &source,
+                &pattern,
+                videos.as_deref_mut(),
+                f,
+                &mut warned,
+                &bar,
+            );
             totals.read += t0.elapsed().as_secs_f64();
             let absent: Vec<&str> = rig
                 .cameras()
@@ -365,11 +434,11 @@ pub fn run(a: RunArgs) -> CliResult {
             .map_err(|e| format!("{}: {e}", path.display()))?;
         written.push(path.display().to_string());
     }
-    let n = frames.len() as f64;
+    let n = processed as f64;
     let per = |s: f64| if s > 0.0 { n / s } else { f64::INFINITY };
     let e = &totals.engine;
     let summary = serde_json::json!({
-        "frames": frames.len(),
+        "frames": processed,
         "frames_with_people": with_people,
         "frames_without_any_camera": no_views,
         "most_people_in_a_frame": most,
@@ -391,8 +460,7 @@ pub fn run(a: RunArgs) -> CliResult {
     .map_err(|e| format!("{}: {e}", spath.display()))?;
     written.push(spath.display().to_string());
     println!(
-        "{} frames from {} cameras: people in {with_people} (at most {most} at once), {} tracks{}",
-        frames.len(),
+        "{processed} frames from {} cameras: people in {with_people} (at most {most} at once), {} tracks{}",
         rig.len(),
         tracks.len(),
         if no_views > 0 {
@@ -456,22 +524,50 @@ fn read_frame(
     rig: &Rig,
     source: &Source,
     pattern: &Pattern,
+    mut videos: Option<&mut [VideoReader]>,
     f: u64,
     warned: &mut BTreeMap<String, String>,
     bar: &ProgressBar,
 ) -> Vec<Option<Input>> {
     rig.cameras()
         .iter()
-        .map(|cam| {
+        .enumerate()
+        .map(|(k, cam)| {
             let (dir, grey) = match source {
                 Source::Mattes(d) => (d, true),
                 Source::Images { dir, .. } => (dir, false),
             };
-            let read = || -> Result<Input, String> {
-                let path = pattern
-                    .find(dir, cam.name(), f)
-                    .ok_or_else(|| format!("no file for frame {f}"))?;
-                let img = image::open(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let mut decoded = videos.as_deref_mut().map(|v| {
+                v[k].frame(f).ok_or_else(|| {
+                    format!(
+                        "{}: the video has no frame {f}",
+                        pattern.name(cam.name(), 0)
+                    )
+                })
+            });
+            let mut read = || -> Result<Input, String> {
+                let (path, img) = match decoded.take() {
+                    Some(raw) => {
+                        let raw = raw?;
+                        let (w, h) = (cam.width(), cam.height());
+                        let img = if grey {
+                            image::GrayImage::from_raw(w, h, raw)
+                                .map(image::DynamicImage::ImageLuma8)
+                        } else {
+                            image::RgbImage::from_raw(w, h, raw).map(image::DynamicImage::ImageRgb8)
+                        };
+                        let name = dir.join(pattern.name(cam.name(), 0));
+                        (name, img.ok_or("a short frame from ffmpeg")?)
+                    }
+                    None => {
+                        let path = pattern
+                            .find(dir, cam.name(), f)
+                            .ok_or_else(|| format!("no file for frame {f}"))?;
+                        let img =
+                            image::open(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+                        (path, img)
+                    }
+                };
                 if (img.width(), img.height()) != (cam.width(), cam.height()) {
                     return Err(format!(
                         "{} is {}x{}; expected {}x{} as the camera's other frames",
@@ -546,6 +642,28 @@ fn plates(
                         )
                     })?;
                 images::rgb(&path)?
+            }
+            None if video::is_video(&a.pattern) => {
+                let path = dir.join(pattern.name(cam.name(), 0));
+                let total = frames.iter().next_back().map_or(0, |l| l + 1);
+                let imgs = video::spread(&path, cam.width(), cam.height(), total, MEDIAN_FRAMES)?;
+                if imgs.len() < 3 {
+                    return Err(format!(
+                        "camera {}: {} frames of its video to estimate the background from; \
+                         expected at least 3 (give --background DIR with a clean plate per \
+                         camera)",
+                        cam.name(),
+                        imgs.len()
+                    )
+                    .into());
+                }
+                let views: Vec<RgbImage> = imgs
+                    .iter()
+                    .map(|m| RgbImage::packed(m.as_raw(), m.width(), m.height()))
+                    .collect();
+                let data = background::median_plate(cam.name(), &views)?;
+                image::RgbImage::from_raw(cam.width(), cam.height(), data)
+                    .ok_or("median plate of the wrong size")?
             }
             None => {
                 let own: Vec<u64> = frames

@@ -335,3 +335,113 @@ fn bad_command_lines_are_clear_errors_and_write_nothing() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+fn has_ffmpeg() -> bool {
+    let ok = |p: &str| {
+        Command::new(p)
+            .arg("-version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+    };
+    let found = ok("ffmpeg") && ok("ffprobe");
+    if !found {
+        assert!(
+            std::env::var_os("PVHPOSE_REQUIRE_FFMPEG").is_none(),
+            "ffmpeg is required (PVHPOSE_REQUIRE_FFMPEG) but not installed"
+        );
+        eprintln!("skipped: ffmpeg is not installed (test.sh installs it)");
+    }
+    found
+}
+
+/// The same mattes as one lossless video per camera (`{camera}.mkv`, FFV1), read through
+/// ffmpeg; without ffmpeg on the PATH, an error that names the package.
+#[test]
+fn a_recording_of_videos_through_ffmpeg() {
+    let (gen, samples) = recording();
+    let dir = tmp("video");
+    write(&gen, &samples, &dir);
+    let vids = dir.join("videos");
+    std::fs::create_dir_all(&vids).unwrap();
+    let rig = dir.join("rig.json");
+    // Without ffmpeg on the PATH: a clear error, nothing written.
+    let out = dir.join("out");
+    std::fs::write(
+        vids.join(format!("{}.mkv", gen.rig().names()[0])),
+        b"not yet",
+    )
+    .unwrap();
+    let res = Command::new(env!("CARGO_BIN_EXE_pvhpose"))
+        .args([
+            "run",
+            "--calib",
+            rig.to_str().unwrap(),
+            "--mattes",
+            vids.to_str().unwrap(),
+        ])
+        .args(["--pattern", "{camera}.mkv", "--out", out.to_str().unwrap()])
+        .env("PATH", "/nonexistent")
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&res.stderr);
+    assert!(!res.status.success());
+    assert!(
+        e.contains("needs the `ffprobe` program") && e.contains("apt install ffmpeg"),
+        "{e}"
+    );
+    assert!(!out.exists());
+    let e = String::from_utf8_lossy(
+        &pvhpose(&[
+            "run",
+            "--calib",
+            rig.to_str().unwrap(),
+            "--mattes",
+            vids.to_str().unwrap(),
+            "--pattern",
+            "{camera}_{frame}.mkv",
+        ])
+        .stderr,
+    )
+    .into_owned();
+    assert!(e.contains("leave `{frame}` out"), "{e}");
+    if !has_ffmpeg() {
+        return;
+    }
+    for name in gen.rig().names() {
+        let st = Command::new("ffmpeg")
+            .args(["-v", "error", "-y", "-framerate", "30", "-start_number"])
+            .arg(FIRST.to_string())
+            .arg("-i")
+            .arg(dir.join(format!("mattes/{name}/%06d.png")))
+            .args(["-c:v", "ffv1", "-pix_fmt", "gray"])
+            .arg(vids.join(format!("{name}.mkv")))
+            .status()
+            .unwrap();
+        assert!(st.success());
+    }
+    let res = pvhpose(&[
+        "run",
+        "--calib",
+        rig.to_str().unwrap(),
+        "--mattes",
+        vids.to_str().unwrap(),
+        "--pattern",
+        "{camera}.mkv",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert!(res.status.success(), "{stderr}");
+    let lines = people_lines(&out);
+    assert_eq!(lines.len(), FRAMES, "{stderr}");
+    let mut err = 0.0;
+    for (f, (l, s)) in lines.iter().zip(&samples).enumerate() {
+        assert_eq!(l["frame"], f as u64);
+        let people = l["people"].as_array().unwrap();
+        assert_eq!(people.len(), 1, "{l}");
+        err += mpjpe_mm(&joints(&people[0]["joints"]), &s.joints_world) / FRAMES as f64;
+    }
+    println!("videos through ffmpeg: MPJPE {err:.1} mm over {FRAMES} frames");
+    assert!(err < 100.0, "MPJPE {err:.1} mm");
+    let _ = std::fs::remove_dir_all(&dir);
+}
