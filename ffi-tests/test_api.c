@@ -258,6 +258,9 @@ int main(int argc, char **argv) {
         expect_status(pvh_engine_options_set_min_support(o, 1.5), PVH_STATUS_OK, "set min support 1.5");
         expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "min support 1.5");
         expect_status(pvh_engine_options_set_min_support(o, 0.75), PVH_STATUS_OK, "set min support 0.75");
+        expect_status(pvh_engine_options_set_full_search_every(o, 0), PVH_STATUS_OK, "set full search every 0");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "full search every 0");
+        expect_status(pvh_engine_options_set_full_search_every(o, 10), PVH_STATUS_OK, "set full search every 10");
         expect_status(pvh_engine_options_set_tolerate(o, 9), PVH_STATUS_OK, "set tolerate 9");
         expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "tolerate 9");
         expect_status(pvh_engine_options_set_tolerate(o, 1), PVH_STATUS_OK, "set tolerate 1");

@@ -400,6 +400,17 @@ pvh_status pvh_engine_options_set_smoothing(struct pvh_engine_options *options, 
 pvh_status pvh_engine_options_set_max_people(struct pvh_engine_options *options,
                                              uint32_t max_people);
 
+// Search the whole capture volume every `frames` frames (1: every frame; default 10);
+// in between the last frame's people are found again near where they were, which is
+// much cheaper, and a frame where one of them is not searches the whole volume at once.
+// Someone who walks in is found within `frames` frames. Checked by `pvh_engine_new`
+// (at least 1).
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_full_search_every(struct pvh_engine_options *options,
+                                                    uint32_t frames);
+
 // The subject search's volume floor, cubic metres: smaller components of the hull are
 // noise, not people (default 0.008; a 0.9 m child crouching makes about 0.02, a standing
 // adult 0.1 to 0.3). Checked by `pvh_engine_new` (finite, >= 0).

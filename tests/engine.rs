@@ -304,6 +304,54 @@ fn absent_cameras_give_the_rig_without_them() {
     assert!(!e.process(&Frame::new(&views(&gen, s))).unwrap().is_empty());
 }
 
+/// The engine's search near its tracks (the whole volume every 10 frames) finds the
+/// same person as a search of the whole volume every frame, with the same track, joints
+/// within a few millimetres: both centre the box on the refined hull, from slightly
+/// different starting boxes.
+#[test]
+fn search_near_the_tracks_finds_what_the_full_search_finds() {
+    const FRAMES: usize = 20;
+    let (gen, samples) = clip_frames(FRAMES);
+    let near = EngineOptions::default();
+    assert_eq!(near.full_search_every, 10);
+    let full = EngineOptions {
+        full_search_every: 1,
+        ..EngineOptions::default()
+    };
+    let mut a = Engine::new(gen.rig(), near).unwrap();
+    let mut b = Engine::new(gen.rig(), full).unwrap();
+    let (mut diff, mut err, mut locate) = (0.0, 0.0, [0.0f64; 2]);
+    for s in &samples {
+        let v = views(&gen, s);
+        let pa = a.process(&Frame::new(&v)).unwrap().to_vec();
+        locate[0] += a.timings().locate;
+        let pb = b.process(&Frame::new(&v)).unwrap().to_vec();
+        locate[1] += b.timings().locate;
+        assert_eq!((pa.len(), pb.len()), (1, 1));
+        assert_eq!(pa[0].track_id, pb[0].track_id);
+        diff += mpjpe_mm(&pa[0].joints, &pb[0].joints) / FRAMES as f64;
+        err += mpjpe_mm(&pa[0].joints, &s.joints_world) / FRAMES as f64;
+    }
+    println!(
+        "near the tracks vs the whole volume: joints {diff:.1} mm apart on average, MPJPE \
+         {err:.1} mm; locate {:.1} ms vs {:.1} ms a frame",
+        locate[0] * 1e3 / FRAMES as f64,
+        locate[1] * 1e3 / FRAMES as f64
+    );
+    assert!(diff < 10.0, "{diff} mm");
+    assert!(err < MPJPE_BOUND_MM, "{err} mm");
+    let e = Engine::new(
+        gen.rig(),
+        EngineOptions {
+            full_search_every: 0,
+            ..EngineOptions::default()
+        },
+    )
+    .err()
+    .unwrap();
+    assert!(e.to_string().contains("full_search_every"), "{e}");
+}
+
 #[test]
 fn two_people_each_found_tracked_and_posed() {
     const LEN: usize = 6;

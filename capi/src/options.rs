@@ -242,6 +242,28 @@ pub unsafe extern "C" fn pvh_engine_options_set_max_people(
     }
 }
 
+/// Search the whole capture volume every `frames` frames (1: every frame; default 10);
+/// in between the last frame's people are found again near where they were, which is
+/// much cheaper, and a frame where one of them is not searches the whole volume at once.
+/// Someone who walks in is found within `frames` frames. Checked by `pvh_engine_new`
+/// (at least 1).
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_full_search_every(
+    options: *mut pvh_engine_options,
+    frames: u32,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.full_search_every = frames as usize;
+            Ok(())
+        })
+    }
+}
+
 /// The subject search's volume floor, cubic metres: smaller components of the hull are
 /// noise, not people (default 0.008; a 0.9 m child crouching makes about 0.02, a standing
 /// adult 0.1 to 0.3). Checked by `pvh_engine_new` (finite, >= 0).
@@ -365,6 +387,10 @@ mod tests {
                 (pvh_engine_options_set_min_volume(o, 0.02), "min_volume"),
                 (pvh_engine_options_set_min_support(o, 0.5), "min_support"),
                 (pvh_engine_options_set_max_volume(o, 2.0), "max_volume"),
+                (
+                    pvh_engine_options_set_full_search_every(o, 3),
+                    "full_search_every",
+                ),
                 (pvh_engine_options_set_tolerate(o, 2), "tolerate"),
             ] {
                 assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
@@ -372,6 +398,7 @@ mod tests {
             assert_eq!((*o).options.locate.min_volume, 0.02);
             assert_eq!((*o).options.locate.min_support, 0.5);
             assert_eq!((*o).options.locate.max_volume, 2.0);
+            assert_eq!((*o).options.full_search_every, 3);
             assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
             pvh_engine_options_set_tolerate(o, 0);
             assert_eq!((*o).options.combine, sdk::Combine::Product);

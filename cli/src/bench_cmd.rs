@@ -54,11 +54,18 @@ pub struct BenchArgs {
     /// Pixel format of the mattes handed to the engine.
     #[arg(long, value_enum, default_value_t = MatteFormat::U8)]
     matte_format: MatteFormat,
-    /// Where each frame's person boxes come from: `search` (the engine's subject search
-    /// over the capture volume) or `pose` (the caller gives them, as an integrator's tracker
-    /// would: the centre of the previous frame's raw pose; the first warm-up frame searches).
-    #[arg(long, value_enum, default_value_t = Boxes::Search)]
-    boxes: Boxes,
+    /// Where each frame's person boxes come from, comma-separated for several: `search`
+    /// (the engine's search of the whole capture volume, every frame), `tracks` (the
+    /// engine's own: near the live tracks, the whole volume every 10 frames; the
+    /// default), or `pose` (the caller gives them, as an integrator's tracker would: the
+    /// centre of the previous frame's raw pose; the first warm-up frame searches).
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "search,tracks"
+    )]
+    boxes: Vec<Boxes>,
     /// Motion-capture folder with the test-unseen clips.
     #[arg(long, default_value = "tests/data/mocap")]
     mocap: PathBuf,
@@ -86,8 +93,10 @@ impl Backend {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 enum Boxes {
-    /// The engine's subject search.
+    /// The engine's search of the whole capture volume, every frame.
     Search,
+    /// The engine's search near its tracks, the whole volume every 10 frames.
+    Tracks,
     /// The previous frame's pose.
     Pose,
 }
@@ -112,6 +121,7 @@ fn autoencoder_macs(scale: usize) -> CliResult<u64> {
 #[derive(Clone, Debug, Serialize)]
 struct Row {
     scale: usize,
+    boxes: String,
     backend: String,
     threads: usize,
     frames: usize,
@@ -237,8 +247,13 @@ pub fn run(a: BenchArgs) -> CliResult {
     for round in 1..=a.rounds {
         for &scale in &a.scales {
             for &kind in &kinds {
-                for &threads in &a.threads {
-                    let mut row = run_config(&a, &rig, &views, scale, kind, threads, clear_refs)?;
+                for (&threads, &boxes) in a
+                    .threads
+                    .iter()
+                    .flat_map(|t| a.boxes.iter().map(move |b| (t, b)))
+                {
+                    let mut row =
+                        run_config(&a, &rig, &views, scale, kind, threads, boxes, clear_refs)?;
                     let m = macs.iter().find(|(s, _)| *s == scale).map(|(_, m)| *m);
                     // People per frame over network seconds per frame: runs per second.
                     row.gmacs_per_s = m
@@ -255,7 +270,12 @@ pub fn run(a: BenchArgs) -> CliResult {
         machine,
         cores,
         matte_format: format!("{:?}", a.matte_format).to_lowercase(),
-        boxes: format!("{:?}", a.boxes).to_lowercase(),
+        boxes: a
+            .boxes
+            .iter()
+            .map(|b| format!("{b:?}").to_lowercase())
+            .collect::<Vec<_>>()
+            .join(", "),
         clip_frames: a.clip_frames,
         warmup: a.warmup,
         ort_library: a
@@ -380,6 +400,7 @@ fn probe_ort(library: Option<&Path>) -> Result<(), String> {
         .map_err(|e| e.to_string())
 }
 
+#[allow(clippy::too_many_arguments)]
 fn run_config(
     a: &BenchArgs,
     rig: &Rig,
@@ -387,6 +408,7 @@ fn run_config(
     scale: usize,
     kind: BackendKind,
     threads: usize,
+    boxes: Boxes,
     clear_refs: bool,
 ) -> CliResult<Row> {
     // What the previous configuration freed goes back to the system first, so that this
@@ -404,12 +426,16 @@ fn run_config(
             threads,
             ort_library: a.ort_library.clone(),
         },
+        full_search_every: if boxes == Boxes::Search {
+            1
+        } else {
+            EngineOptions::default().full_search_every
+        },
         ..Default::default()
     };
     let mut engine = Engine::new(rig, opts)?;
     let mut i = 0usize;
     let mut centers: Vec<Point3<f64>> = Vec::new();
-    let boxes = a.boxes;
     let mut step = |engine: &mut Engine| -> CliResult<(usize, Timings)> {
         let mut frame = Frame::new(&views[i % views.len()]);
         if boxes == Boxes::Pose && i > 0 {
@@ -449,6 +475,7 @@ fn run_config(
     let ms = |s: f64| s / n * 1e3;
     Ok(Row {
         scale,
+        boxes: format!("{boxes:?}").to_lowercase(),
         backend: kind.to_string(),
         threads,
         frames: a.frames,
@@ -474,9 +501,10 @@ fn run_config(
 /// One row as a line of the progress output.
 fn line(w: &Row) -> String {
     format!(
-        "x{} {:5} {}t: {:6.1} fps  pvh {:6.2}  locate {:6.2}  network {:6.2}  lstm {:5.2}  \
+        "x{} {:5} {}t {:6}: {:6.1} fps  pvh {:6.2}  locate {:6.2}  network {:6.2}  lstm {:5.2}  \
          total {:6.2} ms  peak {}  {}",
         w.scale,
+        w.boxes,
         w.backend,
         w.threads,
         w.fps,
@@ -494,8 +522,12 @@ fn line(w: &Row) -> String {
 /// Keeps each configuration's fastest round in `rows`: on a shared machine, other work only
 /// ever slows a round down.
 fn keep_fastest(rows: &mut Vec<Row>, row: Row, round: usize) {
-    let same =
-        |w: &Row| w.scale == row.scale && w.backend == row.backend && w.threads == row.threads;
+    let same = |w: &Row| {
+        w.scale == row.scale
+            && w.backend == row.backend
+            && w.threads == row.threads
+            && w.boxes == row.boxes
+    };
     match rows.iter().position(same) {
         Some(i) if rows[i].ms_total > row.ms_total => {
             rows[i] = Row {
@@ -533,12 +565,13 @@ fn markdown(r: &Report, a: &BenchArgs, macs: &[(usize, u64)]) -> String {
          time per frame (all threads).\n\n",
         r.machine, r.cores, r.matte_format, r.boxes, a.frames, r.warmup, a.rounds, r.clip_frames
     ));
-    s.push_str("| scale | backend | threads | fps | PVH ms | locate ms | network ms | LSTM ms | total ms (median, max) | CPU ms | cores busy | peak RSS MiB (base) | GMAC/s |\n");
-    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    s.push_str("| scale | boxes | backend | threads | fps | PVH ms | locate ms | network ms | LSTM ms | total ms (median, max) | CPU ms | cores busy | peak RSS MiB (base) | GMAC/s |\n");
+    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for w in &r.rows {
         s.push_str(&format!(
-            "| x{} | {} | {} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} ({:.2}, {:.2}) | {} | {} | {} ({}) | {} |\n",
+            "| x{} | {} | {} | {} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} ({:.2}, {:.2}) | {} | {} | {} ({}) | {} |\n",
             w.scale,
+            w.boxes,
             w.backend,
             w.threads,
             w.fps,
@@ -564,17 +597,23 @@ fn markdown(r: &Report, a: &BenchArgs, macs: &[(usize, u64)]) -> String {
         .filter_map(|t| {
             r.rows
                 .iter()
-                .find(|o| o.backend == "ort" && o.scale == t.scale && o.threads == t.threads)
+                .find(|o| {
+                    o.backend == "ort"
+                        && o.scale == t.scale
+                        && o.threads == t.threads
+                        && o.boxes == t.boxes
+                })
                 .map(|o| (t, o))
         })
         .collect();
     if !pairs.is_empty() {
-        s.push_str("\n| backend | scale | threads | frame time / ort's | network time / ort's |\n|---|---|---|---|---|\n");
+        s.push_str("\n| backend | scale | boxes | threads | frame time / ort's | network time / ort's |\n|---|---|---|---|---|---|\n");
         for (t, o) in pairs {
             s.push_str(&format!(
-                "| {} | x{} | {} | {:.2}x | {:.2}x |\n",
+                "| {} | x{} | {} | {} | {:.2}x | {:.2}x |\n",
                 t.backend,
                 t.scale,
+                t.boxes,
                 t.threads,
                 t.ms_total / o.ms_total,
                 t.ms_network / o.ms_network

@@ -79,6 +79,10 @@ pub struct RunArgs {
     /// Most people per frame.
     #[arg(long, default_value_t = 4)]
     max_people: usize,
+    /// Search the whole capture volume every N frames (1: every frame); in between,
+    /// near the people of the last frame.
+    #[arg(long, default_value_t = EngineOptions::default().full_search_every)]
+    full_search_every: usize,
     /// No LSTM smoothing (the joints are the autoencoder's).
     #[arg(long)]
     no_smoothing: bool,
@@ -273,6 +277,7 @@ pub fn run(a: RunArgs) -> CliResult {
         smoothing: !a.no_smoothing,
         combine: a.combine,
         max_people: a.max_people,
+        full_search_every: a.full_search_every,
         locate: LocateOptions {
             min_volume: a.min_volume,
             max_volume: a.max_volume,

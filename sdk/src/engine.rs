@@ -90,6 +90,12 @@ pub struct EngineOptions {
     pub locate: LocateOptions,
     /// Most people processed per frame (largest first); each costs one network run.
     pub max_people: usize,
+    /// Search the whole capture volume every this many frames (1: every frame); in
+    /// between, the last frame's people are found again near where they were
+    /// ([`crate::locate::Locator::find_near`]), and a frame where one of them is not
+    /// searches the whole volume at once. Someone who walks in is found within this many
+    /// frames. Used when the frame brings no boxes.
+    pub full_search_every: usize,
     /// A person is the same track when their box centre moved less than this, metres,
     /// since the last frame.
     pub track_radius: f64,
@@ -109,6 +115,7 @@ impl Default for EngineOptions {
             combine: front.combine,
             locate: front.locate,
             max_people: 4,
+            full_search_every: 10,
             track_radius: 0.5,
             background: BackgroundOptions::default(),
         }
@@ -246,6 +253,10 @@ pub struct Engine {
     lstm_out: Vec<f32>,
     people: Vec<Person>,
     count: usize,
+    /// The people the last frame's search found (for the next one's search near them).
+    previous: Vec<crate::locate::Subject>,
+    /// Frames since the last search of the whole volume.
+    since_full: usize,
     tracker: Tracker,
     clock: StageClock,
     subtractor: BackgroundSubtractor,
@@ -260,6 +271,12 @@ impl Engine {
             return Err(Error::arg(
                 "scale",
                 format!("{}; expected 1, 2 or 4", o.scale),
+            ));
+        }
+        if o.full_search_every == 0 {
+            return Err(Error::arg(
+                "full_search_every",
+                "0; expected 1 (search the whole volume every frame) or more",
             ));
         }
         if o.max_people == 0 || o.max_people > 64 {
@@ -341,6 +358,8 @@ impl Engine {
             lstm_out: vec![0.0; NUM_JOINTS * 3],
             people,
             count: 0,
+            previous: Vec::with_capacity(64),
+            since_full: 0,
             tracker: Tracker::new(o.max_people, o.track_radius),
             clock: StageClock::new(),
             subtractor: BackgroundSubtractor::new(o.background.clone())?,
@@ -388,6 +407,7 @@ impl Engine {
     pub fn reset(&mut self) {
         self.tracker.clear();
         self.count = 0;
+        self.previous.clear();
     }
 
     /// Process one frame. Returns the people found (largest first, at most
@@ -416,11 +436,33 @@ impl Engine {
             Some(list) => {
                 self.front.check_centers("subjects", list)?;
                 self.centers.extend(list.iter().take(max));
+                self.previous.clear();
             }
             None => {
-                let found = self.front.find(frame.mattes)?;
+                let every = self.opts.full_search_every;
+                let near = every > 1
+                    && !self.previous.is_empty()
+                    && self.since_full + 1 < every
+                    && self.opts.locate.refine_res > 0;
+                let mut found_all = false;
+                if near {
+                    let (all, found) = self.front.find_near(frame.mattes, &self.previous)?;
+                    found_all = all;
+                    if all {
+                        self.previous.clear();
+                        self.previous.extend_from_slice(found);
+                    }
+                }
+                if found_all {
+                    self.since_full += 1;
+                } else {
+                    let found = self.front.find(frame.mattes)?;
+                    self.previous.clear();
+                    self.previous.extend_from_slice(found);
+                    self.since_full = 0;
+                }
                 self.centers
-                    .extend(found.iter().take(max).map(|s| s.center));
+                    .extend(self.previous.iter().take(max).map(|s| s.center));
             }
         }
         self.clock.lap(Stage::Locate);

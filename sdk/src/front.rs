@@ -147,6 +147,19 @@ impl FrontEnd {
         Ok(&self.found)
     }
 
+    /// The people of `previous` (the last frame's, from [`FrontEnd::find`] or this
+    /// call) found again near where they were ([`Locator::find_near`]): much cheaper
+    /// than a search of the capture volume. The flag says whether every one was found;
+    /// the people are valid until the next call.
+    pub fn find_near(
+        &mut self,
+        mattes: &[MatteView<'_>],
+        previous: &[Subject],
+    ) -> Result<(bool, &[Subject])> {
+        let all = self.locator.find_near(mattes, previous, &mut self.found)?;
+        Ok((all, &self.found))
+    }
+
     /// The people of the last [`FrontEnd::find`].
     pub fn found(&self) -> &[Subject] {
         &self.found

@@ -38,6 +38,10 @@ use crate::rig::{Aabb, Rig};
 /// child crouching beside an adult (0.5 m and more).
 pub const MERGE_RADIUS: f64 = 0.3;
 
+/// How far a person may move between two frames, metres, for [`Locator::find_near`]
+/// (3 m/s at 10 fps).
+pub const TRACK_MARGIN: f64 = 0.3;
+
 /// Settings for [`Locator`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LocateOptions {
@@ -541,18 +545,32 @@ impl Locator {
     /// overlaps the coarse one most (a neighbour in the same box, a crouching child
     /// beside an adult say, is not taken for it), the larger of equal ones.
     fn refine(&mut self, mattes: &[MatteView<'_>], s: &mut Subject) -> Result<()> {
-        let n = self.opts.refine_res;
+        let support = s.support;
+        self.refine_at(mattes, s, s.bounds)?;
+        s.support = support;
+        Ok(())
+    }
+
+    /// Build the refinement hull on `s`'s box and replace `s` by the component there
+    /// that overlaps `region` most (the larger of equal ones); its support, measured on
+    /// the refined voxels. False, and `s` unchanged, when no component overlaps it.
+    fn refine_at(
+        &mut self,
+        mattes: &[MatteView<'_>],
+        s: &mut Subject,
+        region: Aabb,
+    ) -> Result<bool> {
+        let n = self.opts.refine_res.max(1);
         let grid = Grid::new(s.center, self.opts.box_edge, n, *self.grid.rotation())?;
         self.fine.resize(grid.len(), 0.0);
         self.fine_labels.resize(grid.len(), 0);
         self.fine_mark.resize(grid.len(), false);
         self.builder.build_into(&grid, mattes, &mut self.fine)?;
-        let coarse = s.bounds;
         for k in 0..n {
             for j in 0..n {
                 for i in 0..n {
                     self.fine_mark[(k * n + j) * n + i] =
-                        coarse.contains(&grid.voxel_center(i, j, k));
+                        region.contains(&grid.voxel_center(i, j, k));
                 }
             }
         }
@@ -574,12 +592,55 @@ impl Locator {
                 }
             },
         );
-        if let Some(c) = best {
-            let support = s.support;
-            *s = c.subject(&grid, &self.up);
-            s.support = support;
+        match best {
+            Some(c) if c.marked > 0 => {
+                *s = c.subject(&grid, &self.up);
+                s.support = support(
+                    &grid,
+                    &self.members[c.members.clone()],
+                    self.builder.cameras(),
+                    mattes,
+                );
+                Ok(true)
+            }
+            _ => Ok(false),
         }
-        Ok(())
+    }
+
+    /// The people of the last frame (`previous`, as [`Locator::find`] or this call gave
+    /// them), found again near where they were without searching the capture volume:
+    /// each one's box hull is rebuilt where it stood and the box re-centred on the
+    /// component overlapping its last bounds (grown by [`TRACK_MARGIN`]), which must pass
+    /// the same volume and support checks as a search's. Writes them into `out` and
+    /// returns whether every one was found again; a caller then searches the whole
+    /// volume when one was lost, and now and then anyway, for people who came in.
+    pub fn find_near(
+        &mut self,
+        mattes: &[MatteView<'_>],
+        previous: &[Subject],
+        out: &mut Vec<Subject>,
+    ) -> Result<bool> {
+        out.clear();
+        let mut all = true;
+        let need = self.min_supporting(mattes);
+        for p in previous {
+            let mut s = *p;
+            let found = self.refine_at(mattes, &mut s, p.bounds.expanded(TRACK_MARGIN))?;
+            let fits = found
+                && s.volume >= self.opts.min_volume
+                && s.volume <= self.opts.max_volume
+                && s.support.backs_a_person(self.opts.min_support, need)
+                && out
+                    .iter()
+                    .all(|k| (k.center - s.center).norm() >= MERGE_RADIUS);
+            if fits {
+                out.push(s);
+            } else {
+                all = false;
+            }
+        }
+        out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
+        Ok(all)
     }
 
     /// The box edge configured for subjects.
