@@ -72,6 +72,15 @@ fn round_trip(poses: &[Pose], up: Axis, name: &str) -> (f64, f64) {
 fn true_joints_come_back_within_a_centimetre() {
     let (_, samples) = clip(60, false);
     let poses: Vec<Pose> = samples.iter().map(|s| s.joints_world).collect();
+    // For the Blender check (tests/blender_bvh_check.py): the file and the joints it
+    // should give, into the folder PVHPOSE_BVH_KEEP names.
+    if let Some(dir) = std::env::var_os("PVHPOSE_BVH_KEEP") {
+        let dir = std::path::PathBuf::from(dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        pvhpose::bvh::write(&dir.join("truth.bvh"), &poses, 30.0, Axis::PosZ).unwrap();
+        let json = serde_json::json!({"joints": JOINTS, "frames": poses});
+        std::fs::write(dir.join("truth.json"), json.to_string()).unwrap();
+    }
     let (worst, mean) = round_trip(&poses, Axis::PosZ, "truth");
     println!(
         "held-out clip, z up: worst {:.2} mm, mean {:.3} mm",
