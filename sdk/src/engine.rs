@@ -746,7 +746,8 @@ fn bundled_models(o: &EngineOptions, scale: u32) -> Result<Loaded> {
 fn bundled_models(_: &EngineOptions, _: u32) -> Result<Loaded> {
     Err(Error::arg(
         "models",
-        "this build has no bundled models (Cargo feature `bundled-models` off); expected \
-         Models::Dir or Models::Files",
+        "this build has no bundled models (Cargo feature `bundled-models` off); expected a \
+         folder of models (Rust: Models::Dir or Models::Files; C: \
+         pvh_engine_options_set_model_dir)",
     ))
 }
