@@ -213,6 +213,15 @@ int main(int argc, char **argv) {
                       PVH_STATUS_INVALID_ARGUMENT, "box outside the capture volume");
         expect_status(pvh_engine_process(engine, views, (size_t)cams, NULL, 1, &people),
                       PVH_STATUS_NULL_ARGUMENT, "NULL boxes with a count");
+        /* More boxes than max_people (4), and a count whose 3 x would wrap: both refused. */
+        {
+            double five[15] = {0};
+            expect_status(pvh_engine_process(engine, views, (size_t)cams, five, 5, &people),
+                          PVH_STATUS_INVALID_ARGUMENT, "5 boxes, max people 4");
+            expect_status(pvh_engine_process(engine, views, (size_t)cams, five, (size_t)6148914691236517206ULL,
+                                             &people),
+                          PVH_STATUS_INVALID_ARGUMENT, "a box count whose 3 x wraps");
+        }
     }
     expect_status(pvh_engine_process(engine, views, (size_t)cams, NULL, 0, &people), PVH_STATUS_OK,
                   "a good frame after the bad ones");

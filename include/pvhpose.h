@@ -295,9 +295,9 @@ pvh_status pvh_engine_new(const struct pvh_rig *rig,
 void pvh_engine_free(struct pvh_engine *engine);
 
 // Process one frame: `count` mattes, one per rig camera in rig order; optionally
-// `box_count` box centres (`boxes`: x y z world metres each; at most 65536, of which the
-// first `max_people` are used) from your own tracker (NULL and 0: the engine finds the
-// people).
+// `box_count` box centres (`boxes`: x y z world metres each; at most the engine's
+// `max_people`, else `PVH_STATUS_INVALID_ARGUMENT`) from your own tracker (NULL and 0:
+// the engine finds the people).
 // `*people` receives the number of people; read each with
 // `pvh_engine_person`. On failure the previous results are cleared and
 // the engine stays usable.

@@ -202,6 +202,16 @@ fn bad_input_is_an_error_and_the_engine_carries_on() {
         .unwrap();
     assert_eq!(p.len(), 1);
     assert!(p[0].joints_raw.iter().flatten().all(|v| v.is_finite()));
+    // More boxes than max_people (4): an error, not a silent cut.
+    let five = [Point3::from(samples[0].center); 5];
+    let e = engine
+        .process(&Frame::new(&good).with_subjects(&five))
+        .unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("5 box centres; expected at most max_people (4)"),
+        "{e}"
+    );
     let given = [Point3::from(samples[0].center)];
     let p = engine
         .process(&Frame::new(&good).with_subjects(&given))

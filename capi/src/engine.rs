@@ -25,9 +25,6 @@ pub struct pvh_engine {
 /// above any rig's camera count).
 const MAX_MATTES: usize = 4096;
 
-/// Most box centres `pvh_engine_process` reads.
-const MAX_BOXES: usize = 1 << 16;
-
 /// Create an engine for `rig` (copied) with `options` (copied; NULL: the defaults of
 /// `pvh_engine_options_new`). Loads and checks the models. Free with
 /// `pvh_engine_free`.
@@ -73,9 +70,9 @@ pub unsafe extern "C" fn pvh_engine_free(engine: *mut pvh_engine) {
 }
 
 /// Process one frame: `count` mattes, one per rig camera in rig order; optionally
-/// `box_count` box centres (`boxes`: x y z world metres each; at most 65536, of which the
-/// first `max_people` are used) from your own tracker (NULL and 0: the engine finds the
-/// people).
+/// `box_count` box centres (`boxes`: x y z world metres each; at most the engine's
+/// `max_people`, else `PVH_STATUS_INVALID_ARGUMENT`) from your own tracker (NULL and 0:
+/// the engine finds the people).
 /// `*people` receives the number of people; read each with
 /// `pvh_engine_person`. On failure the previous results are cleared and
 /// the engine stays usable.
@@ -110,17 +107,19 @@ pub unsafe extern "C" fn pvh_engine_process(
                 e.engine.rig().len()
             )));
         }
-        if box_count > MAX_BOXES {
+        let max_people = e.engine.options().max_people;
+        if box_count > max_people {
             return Err(invalid(format!(
-                "`box_count` is {box_count}; expected at most {MAX_BOXES}"
+                "`box_count` is {box_count}; expected at most max_people ({max_people}, \
+                 pvh_engine_options_set_max_people), one box per person to process"
             )));
         }
         // SAFETY: not NULL; the caller gives `count` (bounded above) mattes at `mattes`.
         let ms = unsafe { std::slice::from_raw_parts(mattes, count) };
         e.centres.clear();
         if box_count > 0 {
-            // SAFETY: not NULL; the caller gives 3 * box_count doubles (box_count is bounded
-            // above, so the product cannot overflow).
+            // SAFETY: not NULL; the caller gives 3 * box_count doubles (box_count is at most
+            // max_people, 64, so the product cannot overflow).
             let b = unsafe { std::slice::from_raw_parts(boxes, 3 * box_count) };
             e.centres
                 .extend(b.chunks_exact(3).map(|c| Point3::new(c[0], c[1], c[2])));

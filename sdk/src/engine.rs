@@ -414,7 +414,8 @@ impl Engine {
     /// [`EngineOptions::max_people`]); an empty slice when nobody is there.
     ///
     /// Bad input (wrong number of mattes, a matte that does not fit its camera, NaN, a
-    /// box centre outside the capture volume) is an error; the engine's tracks are then
+    /// box centre outside the capture volume, more box centres than
+    /// [`EngineOptions::max_people`]) is an error; the engine's tracks are then
     /// left as they were and the next frame may proceed.
     ///
     /// Cameras may be absent ([`MatteView::absent`]): the frame is then processed as the
@@ -434,8 +435,18 @@ impl Engine {
         let max = self.opts.max_people;
         match frame.subjects {
             Some(list) => {
+                if list.len() > max {
+                    return Err(Error::arg(
+                        "subjects",
+                        format!(
+                            "{} box centres; expected at most max_people ({max}), one per \
+                             person to process",
+                            list.len()
+                        ),
+                    ));
+                }
                 self.front.check_centers("subjects", list)?;
-                self.centers.extend(list.iter().take(max));
+                self.centers.extend(list.iter());
                 self.previous.clear();
             }
             None => {
