@@ -10,26 +10,10 @@ use pvhpose::rig::{grid_rotation_for, Axis};
 use pvhpose::skeleton::{Pose, JOINTS, PARENTS};
 use pvhpose::MatteView;
 use pvhpose_synth::bvh::{Bvh, FkOptions, Units};
-use pvhpose_synth::dataset;
-use pvhpose_synth::library::Split;
-use pvhpose_synth::rigs;
-use pvhpose_synth::sample::{Generator, Sample, SampleConfig, SequenceConfig};
-use pvhpose_tests::data;
+use pvhpose_synth::sample::{Generator, Sample};
 
 fn clip(frames: usize, mattes: bool) -> (Generator, Vec<Sample>) {
-    let rig = rigs::preset("ring8").unwrap();
-    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: frames,
-            fps: 30.0,
-        }),
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, 31, cfg).unwrap();
-    let s = dataset::make_range(&gen, 0..frames as u64, mattes).unwrap();
-    (gen, s)
+    pvhpose_tests::held_out_run(31, frames, mattes)
 }
 
 /// Write `poses` (a world with `up`), read the file back, and return every joint's

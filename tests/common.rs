@@ -87,3 +87,31 @@ pub fn sphere_matte(cam: &Camera, center: &Point3<f64>, r: f64) -> Matte {
     }
     m
 }
+
+/// A held-out run: `frames` consecutive frames at 30 fps of one test-unseen sequence
+/// (the clips in `tests/data/mocap`), filmed by the data engine on `ring8` with realistic
+/// faults, seed `seed`, 32^3 truth; the mattes kept when `mattes`.
+pub fn held_out_run(
+    seed: u64,
+    frames: usize,
+    mattes: bool,
+) -> (
+    pvhpose_synth::sample::Generator,
+    Vec<pvhpose_synth::sample::Sample>,
+) {
+    use pvhpose_synth::library::Split;
+    use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
+    let rig = pvhpose_synth::rigs::preset("ring8").unwrap();
+    let clips = pvhpose_synth::dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        sequence: Some(SequenceConfig {
+            len: frames,
+            fps: 30.0,
+        }),
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, seed, cfg).unwrap();
+    let samples = pvhpose_synth::dataset::make_range(&gen, 0..frames as u64, mattes).unwrap();
+    (gen, samples)
+}

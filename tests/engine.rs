@@ -18,19 +18,7 @@ use pvhpose_tests::data;
 const MPJPE_BOUND_MM: f64 = 100.0;
 
 fn clip_frames(frames: usize) -> (Generator, Vec<Sample>) {
-    let rig = rigs::preset("ring8").unwrap();
-    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: frames,
-            fps: 30.0,
-        }),
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, 11, cfg).unwrap();
-    let samples = dataset::make_range(&gen, 0..frames as u64, true).unwrap();
-    (gen, samples)
+    pvhpose_tests::held_out_run(11, frames, true)
 }
 
 fn views<'a>(gen: &Generator, s: &'a Sample) -> Vec<MatteView<'a>> {

@@ -12,12 +12,6 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use pvhpose_synth::dataset;
-use pvhpose_synth::library::Split;
-use pvhpose_synth::rigs;
-use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
-use pvhpose_tests::data;
-
 /// The model card's bound for one short test-unseen clip (onnx/README.md).
 const BOUND_MM: f64 = 100.0;
 
@@ -34,18 +28,7 @@ fn lib_dir() -> PathBuf {
 
 /// The clip, the rig and the bad inputs the programs read.
 fn write_inputs(dir: &Path, frames: usize) {
-    let rig = rigs::preset("ring8").unwrap();
-    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: frames,
-            fps: 30.0,
-        }),
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, 21, cfg).unwrap();
-    let samples = dataset::make_range(&gen, 0..frames as u64, true).unwrap();
+    let (gen, samples) = pvhpose_tests::held_out_run(21, frames, true);
     pvhpose::calib::json::save(gen.rig(), dir.join("rig.json")).unwrap();
     std::fs::write(
         dir.join("frames.txt"),

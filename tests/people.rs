@@ -116,19 +116,7 @@ fn dist(a: [f32; 3], b: Point3<f64>) -> f64 {
 
 /// A held-out walk (test-unseen, ring8 at the data engine's matte scale) as poses.
 fn held_out_walk(frames: usize) -> (Generator, Vec<Sample>) {
-    let rig = rigs::preset("ring8").unwrap();
-    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: frames,
-            fps: 30.0,
-        }),
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, 21, cfg).unwrap();
-    let samples = dataset::make_range(&gen, 0..frames as u64, false).unwrap();
-    (gen, samples)
+    pvhpose_tests::held_out_run(21, frames, false)
 }
 
 #[test]

@@ -652,23 +652,7 @@ fn plates(
                 let path = dir.join(pattern.name(cam.name(), 0));
                 let total = frames.iter().next_back().map_or(0, |l| l + 1);
                 let imgs = video::spread(&path, cam.width(), cam.height(), total, MEDIAN_FRAMES)?;
-                if imgs.len() < 3 {
-                    return Err(format!(
-                        "camera {}: {} frames of its video to estimate the background from; \
-                         expected at least 3 (give --background DIR with a clean plate per \
-                         camera)",
-                        cam.name(),
-                        imgs.len()
-                    )
-                    .into());
-                }
-                let views: Vec<RgbImage> = imgs
-                    .iter()
-                    .map(|m| RgbImage::packed(m.as_raw(), m.width(), m.height()))
-                    .collect();
-                let data = background::median_plate(cam.name(), &views)?;
-                image::RgbImage::from_raw(cam.width(), cam.height(), data)
-                    .ok_or("median plate of the wrong size")?
+                median_of(cam, &imgs, "frames of its video")?
             }
             None => {
                 let own: Vec<u64> = frames
@@ -698,22 +682,7 @@ fn plates(
                         }
                     }
                 }
-                if imgs.len() < 3 {
-                    return Err(format!(
-                        "camera {}: {} usable frames to estimate the background from; expected \
-                         at least 3 (give --background DIR with a clean plate per camera)",
-                        cam.name(),
-                        imgs.len()
-                    )
-                    .into());
-                }
-                let views: Vec<RgbImage> = imgs
-                    .iter()
-                    .map(|m| RgbImage::packed(m.as_raw(), m.width(), m.height()))
-                    .collect();
-                let data = background::median_plate(cam.name(), &views)?;
-                image::RgbImage::from_raw(cam.width(), cam.height(), data)
-                    .ok_or("median plate of the wrong size")?
+                median_of(cam, &imgs, "usable frames")?
             }
         };
         if (rgb.width(), rgb.height()) != (cam.width(), cam.height()) {
@@ -733,6 +702,30 @@ fn plates(
         )?);
     }
     Ok(out)
+}
+
+/// The median background of `imgs` (`what` they are, for the message), at least 3.
+fn median_of(
+    cam: &pvhpose::Camera,
+    imgs: &[image::RgbImage],
+    what: &str,
+) -> CliResult<image::RgbImage> {
+    if imgs.len() < 3 {
+        return Err(format!(
+            "camera {}: {} {what} to estimate the background from; expected at least 3 \
+             (give --background DIR with a clean plate per camera)",
+            cam.name(),
+            imgs.len()
+        )
+        .into());
+    }
+    let views: Vec<RgbImage> = imgs
+        .iter()
+        .map(|m| RgbImage::packed(m.as_raw(), m.width(), m.height()))
+        .collect();
+    let data = background::median_plate(cam.name(), &views)?;
+    Ok(image::RgbImage::from_raw(cam.width(), cam.height(), data)
+        .ok_or("median plate of the wrong size")?)
 }
 
 /// The skeletons drawn on the chosen cameras' frames.
