@@ -24,6 +24,9 @@ use serde::Serialize;
 
 use crate::{CliError, CliResult};
 
+/// Where outputs go when `--out` is not given (made whole, with its parents).
+const DEFAULT_OUT: &str = "out/bench";
+
 #[derive(Args)]
 pub struct BenchArgs {
     /// Timed frames per configuration.
@@ -70,7 +73,7 @@ pub struct BenchArgs {
     #[arg(long, default_value = "tests/data/mocap")]
     mocap: PathBuf,
     /// Output folder for bench.md and bench.json.
-    #[arg(long, default_value = "out/bench")]
+    #[arg(long, default_value = DEFAULT_OUT)]
     out: PathBuf,
 }
 
@@ -292,12 +295,9 @@ pub fn run(a: BenchArgs) -> CliResult {
     };
     let md = markdown(&report, &a, &macs);
     println!("\n{md}");
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+    crate::out_folder(&a.out, DEFAULT_OUT)?;
     let write = |name: &str, text: &str| -> CliResult {
-        let p = a.out.join(name);
-        std::fs::write(&p, text)
-            .map_err(|e| CliError::Msg(format!("cannot write {}: {e}", p.display())))
+        Ok(pvhpose::files::write(a.out.join(name), text.as_bytes())?)
     };
     write("bench.md", &md)?;
     let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;

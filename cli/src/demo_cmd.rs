@@ -30,6 +30,9 @@ use crate::pvh_cmd::{fit_rig, ImageFile};
 use crate::render::{self, View};
 use crate::CliResult;
 
+/// Where outputs go when `--out` is not given (made whole, with its parents).
+const DEFAULT_OUT: &str = "out/demo";
+
 /// The novel viewpoint of the volume pictures: between two `ring8` cameras and above
 /// them, as in the paper's Fig. 10.
 const NOVEL_VIEW: View = View {
@@ -41,7 +44,7 @@ const TILE: u32 = 240;
 #[derive(Args)]
 pub struct DemoArgs {
     /// Output folder.
-    #[arg(long, default_value = "out/demo")]
+    #[arg(long, default_value = DEFAULT_OUT)]
     out: PathBuf,
     /// Frames of the clip to film (30 per second).
     #[arg(long, default_value_t = 60)]
@@ -107,7 +110,7 @@ pub fn run(a: DemoArgs) -> CliResult {
     if a.frames == 0 || a.frames > 100_000 {
         return Err(format!("--frames {}: expected 1 to 100000", a.frames).into());
     }
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    crate::out_folder(&a.out, DEFAULT_OUT)?;
     let options = EngineOptions {
         scale: a.scale,
         backend: BackendOptions {
@@ -162,13 +165,12 @@ fn volume_tiles(person: &Person) -> CliResult<Vec<RgbImage>> {
 }
 
 fn save_png(img: &RgbImage, path: &Path) -> CliResult {
-    img.save(path)
-        .map_err(|e| format!("{}: {e}", path.display()).into())
+    crate::images::save_png(img, path)
 }
 
 fn save_json(v: &serde_json::Value, path: &Path) -> CliResult {
     let text = serde_json::to_string_pretty(v).map_err(|e| e.to_string())?;
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()).into())
+    Ok(pvhpose::files::write(path, text.as_bytes())?)
 }
 
 fn pose_json(p: &Pose) -> serde_json::Value {

@@ -107,15 +107,22 @@ pub fn run(a: EvalArgs) -> CliResult {
         threads: a.threads,
     };
     let join = |v: Vec<String>| v.join("+");
-    let out = a.out.clone().unwrap_or_else(|| {
-        PathBuf::from("out/eval").join(format!(
-            "{}-{}-x{}",
-            join(splits.iter().map(|s| s.name().to_string()).collect()),
-            a.rig,
-            join(scales.iter().map(|s| s.to_string()).collect())
-        ))
-    });
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let out = match &a.out {
+        Some(out) => out.clone(),
+        // The default, out/eval/NAME under the working folder, is made whole.
+        None => {
+            for d in ["out", "out/eval"] {
+                pvhpose::files::create_dir(d)?;
+            }
+            PathBuf::from("out/eval").join(format!(
+                "{}-{}-x{}",
+                join(splits.iter().map(|s| s.name().to_string()).collect()),
+                a.rig,
+                join(scales.iter().map(|s| s.to_string()).collect())
+            ))
+        }
+    };
+    pvhpose::files::create_dir(&out)?;
 
     let total = (cfg.frames * cfg.splits.len()) as u64;
     let bar = ProgressBar::new(total);
@@ -136,8 +143,7 @@ pub fn run(a: EvalArgs) -> CliResult {
     }
     let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())? + "\n";
     let write = |name: &str, bytes: &[u8]| -> CliResult {
-        let p = out.join(name);
-        std::fs::write(&p, bytes).map_err(|e| format!("{}: {e}", p.display()).into())
+        Ok(pvhpose::files::write(out.join(name), bytes)?)
     };
     write("eval.json", text.as_bytes())?;
     let md = eval::markdown(&report);
@@ -175,9 +181,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         })
         .collect();
     let png = out.join("per-frame.png");
-    plot::panels(&panels, "frame", "mm")
-        .save(&png)
-        .map_err(|e| format!("{}: {e}", png.display()))?;
+    crate::images::save_png(&plot::panels(&panels, "frame", "mm"), &png)?;
 
     println!("{md}");
     println!(

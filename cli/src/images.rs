@@ -15,7 +15,9 @@ pub fn find(dir: &Path, pattern: &str, camera: &str) -> CliResult<Option<PathBuf
         .iter()
         .flat_map(|e| [e.to_string(), e.to_uppercase()])
         .map(|e| dir.join(format!("{stem}.{e}")))
-        .filter(|p| p.is_file())
+        // Whatever is there counts: a folder or FIFO by the name is refused when read,
+        // not skipped as if the camera had no file.
+        .filter(|p| std::fs::symlink_metadata(p).is_ok())
         .collect();
     match found.len() {
         0 => Ok(None),
@@ -33,8 +35,12 @@ pub fn find(dir: &Path, pattern: &str, camera: &str) -> CliResult<Option<PathBuf
     }
 }
 
-fn open(path: &Path) -> CliResult<image::DynamicImage> {
-    image::open(path).map_err(|e| format!("{}: {e}", path.display()).into())
+/// Reads and decodes an image file: a regular file under the SDK's cap on images
+/// ([`pvhpose::files`]), no side over [`pvhpose::camera::MAX_IMAGE_SIDE`], whole (a
+/// truncated JPEG, which decoders fill in with grey, is refused).
+pub fn open(path: &Path) -> CliResult<image::DynamicImage> {
+    let bytes = pvhpose::files::read(path, pvhpose::files::Limit::Image)?;
+    pvhpose_cli::decode::image(&bytes).map_err(|e| format!("{}: {e}", path.display()).into())
 }
 
 /// Decode as 8-bit RGB.
@@ -45,4 +51,17 @@ pub fn rgb(path: &Path) -> CliResult<image::RgbImage> {
 /// Decode as 8-bit grey (a matte).
 pub fn grey(path: &Path) -> CliResult<image::GrayImage> {
     Ok(open(path)?.to_luma8())
+}
+
+/// Encodes `img` as PNG and writes it through [`pvhpose::files::write`] (whole or not at
+/// all, never through a link).
+pub fn save_png<P>(img: &image::ImageBuffer<P, Vec<P::Subpixel>>, path: &Path) -> CliResult
+where
+    P: image::PixelWithColorType,
+    [P::Subpixel]: image::EncodableLayout,
+{
+    let mut bytes = Vec::new();
+    img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(pvhpose::files::write(path, &bytes)?)
 }

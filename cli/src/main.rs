@@ -118,3 +118,21 @@ impl From<String> for CliError {
 
 /// Result of a command.
 pub type CliResult<T = ()> = Result<T, CliError>;
+
+/// Makes a command's output folder: only its last part for a folder the user named (a
+/// mistyped path is refused, not made, [`pvhpose::files::create_dir`]); the whole of the
+/// command's own relative default (`out/demo`, say).
+pub fn out_folder(out: &std::path::Path, default: &str) -> CliResult {
+    if out == std::path::Path::new(default) {
+        let mut parts: Vec<&std::path::Path> = out
+            .ancestors()
+            .filter(|p| !p.as_os_str().is_empty())
+            .collect();
+        parts.reverse();
+        for p in parts {
+            pvhpose::files::create_dir(p)?;
+        }
+        return Ok(());
+    }
+    Ok(pvhpose::files::create_dir(out)?)
+}

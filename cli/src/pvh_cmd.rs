@@ -338,10 +338,12 @@ pub fn run(args: PvhArgs) -> CliResult {
 
 /// Write `out` (.npy), its .json and .png siblings.
 pub fn write_outputs(out: &Path, vol: &Volume, rig: &Rig) -> CliResult {
-    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    ndarray_npy::write_npy(out, &vol.data).map_err(|e| format!("{}: {e}", out.display()))?;
+    // The folder must exist: a mistyped --out is refused, not made.
+    pvhpose::files::check_output(out)?;
+    let mut npy = Vec::new();
+    ndarray_npy::WriteNpyExt::write_npy(&vol.data, &mut npy)
+        .map_err(|e| format!("{}: {e}", out.display()))?;
+    pvhpose::files::write(out, &npy)?;
     let g = vol.grid;
     let m = g.index_to_world_matrix();
     let r = g.rotation().matrix();
@@ -358,14 +360,11 @@ pub fn write_outputs(out: &Path, vol: &Volume, rig: &Rig) -> CliResult {
         "cameras": rig.names(),
     });
     let json = out.with_extension("json");
-    std::fs::write(
+    pvhpose::files::write(
         &json,
-        serde_json::to_string_pretty(&meta).unwrap_or_default() + "\n",
-    )
-    .map_err(|e| format!("{}: {e}", json.display()))?;
+        (serde_json::to_string_pretty(&meta).unwrap_or_default() + "\n").as_bytes(),
+    )?;
     let png = out.with_extension("png");
-    render::overview(&vol.data.view(), 256)
-        .save(&png)
-        .map_err(|e| format!("{}: {e}", png.display()))?;
+    crate::images::save_png(&render::overview(&vol.data.view(), 256), &png)?;
     Ok(())
 }

@@ -30,6 +30,13 @@ impl Pattern {
             )
             .into());
         }
+        if text.starts_with('/') || text.split('/').any(|c| c == "..") {
+            return Err(format!(
+                "--pattern `{text}` leaves the recording's folder; expected a path inside it, \
+                 without a leading `/` or a `..` component"
+            )
+            .into());
+        }
         let frame = match text.find("{frame") {
             None => None,
             Some(start) => {
@@ -97,15 +104,18 @@ impl Pattern {
     /// The file of `camera` and `frame` in `dir`: the name, with any image extension
     /// if the pattern gives none. None when there is no such file.
     pub fn find(&self, dir: &Path, camera: &str, frame: u64) -> Option<PathBuf> {
+        // Whatever is at the name counts: a folder or FIFO there is refused when read, not
+        // skipped as if the camera had no frame.
+        let there = |p: &PathBuf| std::fs::symlink_metadata(p).is_ok();
         let name = dir.join(self.name(camera, frame));
         if self.has_extension() {
-            return name.is_file().then_some(name);
+            return there(&name).then_some(name);
         }
         EXTENSIONS
             .iter()
             .flat_map(|e| [e.to_string(), e.to_uppercase()])
             .map(|e| PathBuf::from(format!("{}.{e}", name.display())))
-            .find(|p| p.is_file())
+            .find(there)
     }
 
     /// The frame numbers with a file for `camera` in `dir` (`{0}` for a pattern without

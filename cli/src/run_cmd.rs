@@ -298,12 +298,10 @@ pub fn run(a: RunArgs) -> CliResult {
     }
 
     // Everything checked: now the outputs.
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    pvhpose::files::create_dir(&a.out)?;
     let jsonl_path = a.out.join("people.jsonl");
-    let part = a.out.join("people.jsonl.part");
-    let mut jsonl = std::io::BufWriter::new(
-        std::fs::File::create(&part).map_err(|e| format!("{}: {e}", part.display()))?,
-    );
+    // In place once the run is done; a failed run leaves no partial file.
+    let mut jsonl = pvhpose::files::Output::create(&jsonl_path)?;
     let bar = ProgressBar::new(frames.len() as u64);
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} frames {per_sec} eta {eta} {msg}")
@@ -394,13 +392,13 @@ pub fn run(a: RunArgs) -> CliResult {
                     },
                 })).collect::<Vec<_>>(),
             });
-            writeln!(jsonl, "{line}").map_err(|e| format!("{}: {e}", part.display()))?;
+            writeln!(jsonl, "{line}").map_err(|e| format!("{}: {e}", jsonl_path.display()))?;
             for p in people {
                 tracks.entry(p.track_id).or_default().push((f, p.joints));
             }
             if a.mesh.is_some_and(|n| f % n == 0) {
                 let dir = a.out.join("meshes");
-                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+                pvhpose::files::create_dir(&dir)?;
                 for p in people {
                     p.mesh(0.5)?
                         .save_ply(&dir.join(format!("frame{f:06}_track{}.ply", p.track_id)))?;
@@ -414,16 +412,8 @@ pub fn run(a: RunArgs) -> CliResult {
         Ok(())
     })();
     bar.finish_and_clear();
-    if let Err(e) = result {
-        drop(jsonl);
-        let _ = std::fs::remove_file(&part);
-        return Err(e);
-    }
-    jsonl
-        .flush()
-        .map_err(|e| format!("{}: {e}", part.display()))?;
-    drop(jsonl);
-    std::fs::rename(&part, &jsonl_path).map_err(|e| format!("{}: {e}", jsonl_path.display()))?;
+    result?;
+    jsonl.commit()?;
     let wall = t_run.elapsed().as_secs_f64();
 
     let mut written = vec![jsonl_path.display().to_string()];
@@ -434,9 +424,7 @@ pub fn run(a: RunArgs) -> CliResult {
     }
     if !contact.is_empty() {
         let path = a.out.join("contact.png");
-        contact_sheet(&contact)
-            .save(&path)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        images::save_png(&contact_sheet(&contact), &path)?;
         written.push(path.display().to_string());
     }
     let n = processed as f64;
@@ -458,11 +446,10 @@ pub fn run(a: RunArgs) -> CliResult {
         },
     });
     let spath = a.out.join("summary.json");
-    std::fs::write(
+    pvhpose::files::write(
         &spath,
-        serde_json::to_string_pretty(&summary).unwrap_or_default() + "\n",
-    )
-    .map_err(|e| format!("{}: {e}", spath.display()))?;
+        (serde_json::to_string_pretty(&summary).unwrap_or_default() + "\n").as_bytes(),
+    )?;
     written.push(spath.display().to_string());
     println!(
         "{processed} frames from {} cameras: people in {with_people} (at most {most} at once), {} tracks{}",
@@ -568,8 +555,7 @@ fn read_frame(
                         let path = pattern
                             .find(dir, cam.name(), f)
                             .ok_or_else(|| format!("no file for frame {f}"))?;
-                        let img =
-                            image::open(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+                        let img = images::open(&path).map_err(|e| e.to_string())?;
                         (path, img)
                     }
                 };
@@ -738,7 +724,7 @@ fn overlays(
     contact: &mut Vec<image::RgbImage>,
 ) -> CliResult {
     let dir = a.out.join("overlays");
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    pvhpose::files::create_dir(&dir)?;
     for name in &a.overlay {
         let Some(k) = rig.index_of(name) else {
             continue;
@@ -766,8 +752,7 @@ fn overlays(
             render::skeleton(&mut img, &px, 1.0);
         }
         let path = dir.join(format!("frame{f:06}_{name}.png"));
-        img.save(&path)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        images::save_png(&img, &path)?;
         if contact.len() < 48 {
             contact.push(image::imageops::thumbnail(
                 &img,

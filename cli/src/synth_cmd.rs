@@ -186,11 +186,9 @@ fn preview(a: &SynthArgs, config: SampleConfig) -> CliResult {
         }
         rows.push(render::row(&tiles));
     }
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    pvhpose::files::create_dir(&a.out)?;
     let path = a.out.join("preview.png");
-    render::column(&rows)
-        .save(&path)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+    crate::images::save_png(&render::column(&rows), &path)?;
     println!(
         "wrote {} ({} samples: mattes with skeletons, input PVH, truth)",
         path.display(),

@@ -18,7 +18,6 @@
 //! measured direction, at the median length: a joint is off by how much the bones above
 //! it, up to the pelvis or chest, differ from their medians in that frame.
 
-use std::io::Write;
 use std::path::Path;
 
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
@@ -324,19 +323,9 @@ fn write_joint(s: &mut String, j: usize, depth: usize, offsets: &[Vector3<f64>])
     s.push_str(&format!("{pad}}}\n"));
 }
 
-/// Write [`to_string`] to `path` (written whole or not at all: a temporary file renamed).
+/// Write [`to_string`] to `path`, whole or not at all ([`crate::files::write`]).
 pub fn write(path: &Path, poses: &[Pose], fps: f64, up: Axis) -> Result<()> {
-    let text = to_string(poses, fps, up)?;
-    let io = |e: std::io::Error| Error::Io {
-        path: path.to_path_buf(),
-        source: e,
-    };
-    let tmp = path.with_extension("bvh.part");
-    let mut f = std::fs::File::create(&tmp).map_err(io)?;
-    f.write_all(text.as_bytes()).map_err(io)?;
-    drop(f);
-    std::fs::rename(&tmp, path).map_err(io)?;
-    Ok(())
+    crate::files::write(path, to_string(poses, fps, up)?.as_bytes())
 }
 
 #[cfg(test)]

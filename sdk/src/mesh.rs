@@ -192,19 +192,10 @@ impl Mesh {
         w.flush()
     }
 
-    /// [`Mesh::write_ply`] to a file, through a temporary file beside it so that a failed
-    /// write leaves no partial mesh behind.
+    /// [`Mesh::write_ply`] to a file, written whole or not at all ([`crate::files::write_with`]:
+    /// never through a link, never over a device or a folder).
     pub fn save_ply(&self, path: &Path) -> Result<()> {
-        let mut tmp = path.as_os_str().to_owned();
-        tmp.push(".partial");
-        let tmp = std::path::PathBuf::from(tmp);
-        let written = std::fs::File::create(&tmp)
-            .and_then(|f| self.write_ply(std::io::BufWriter::new(f)))
-            .and_then(|()| std::fs::rename(&tmp, path));
-        written.map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            Error::io(path, e)
-        })
+        crate::files::write_with(path, |w| self.write_ply(w))
     }
 }
 

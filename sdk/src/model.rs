@@ -166,7 +166,7 @@ impl ModelInfo {
     /// Reads and validates the metadata of an ONNX file.
     pub fn from_path(path: impl AsRef<Path>) -> Result<ModelInfo> {
         let path = path.as_ref();
-        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let bytes = crate::files::read(path, crate::files::Limit::Model)?;
         ModelInfo::from_bytes(&bytes, &path.display().to_string())
     }
 

@@ -300,7 +300,7 @@ impl Bvh {
     /// Reads and parses a BVH file. Errors name the file and line.
     pub fn from_path(path: impl AsRef<Path>) -> Result<Bvh> {
         let path = path.as_ref();
-        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let bytes = pvhpose::files::read(path, pvhpose::files::Limit::Motion)?;
         let text = String::from_utf8_lossy(&bytes);
         Bvh::parse_named(&text, &path.display().to_string())
     }

@@ -61,7 +61,7 @@ pub fn load_clips(mocap: &Path, split: Split) -> Result<Vec<PreparedClip>> {
 fn check_writable(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let probe = dir.join(".pvhpose-write-test");
-    std::fs::write(&probe, b"ok").map_err(|e| Error::io(dir, e))?;
+    pvhpose::files::write(&probe, b"ok")?;
     std::fs::remove_file(&probe).map_err(|e| Error::io(&probe, e))
 }
 
@@ -166,9 +166,6 @@ fn write_manifest(
         "licences": licences,
         "licence_note": "Samples made from Bandai-Namco motion inherit CC BY-NC 4.0 (non-commercial), and so do models trained on them.",
     });
-    let path = opts.out.join("manifest.json");
-    let tmp = opts.out.join("manifest.json.partial");
     let text = serde_json::to_string_pretty(&manifest).unwrap_or_default() + "\n";
-    std::fs::write(&tmp, text).map_err(|e| Error::io(&tmp, e))?;
-    std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))
+    Ok(pvhpose::files::write(opts.out.join("manifest.json"), text.as_bytes())?)
 }

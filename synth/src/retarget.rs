@@ -873,7 +873,10 @@ fn json_err(file: &str, e: &serde_json::Error) -> Error {
 }
 
 fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|e| Error::io(path, e))
+    Ok(pvhpose::files::read_to_string(
+        path,
+        pvhpose::files::Limit::Motion,
+    )?)
 }
 
 impl DeepMimicCharacter {

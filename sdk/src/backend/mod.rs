@@ -246,7 +246,7 @@ pub fn multiply_adds<'a>(source: impl Into<ModelSource<'a>>) -> Result<u64> {
 fn read(source: ModelSource<'_>) -> Result<(std::borrow::Cow<'_, [u8]>, String)> {
     match source {
         ModelSource::Path(p) => {
-            let bytes = std::fs::read(p).map_err(|e| Error::io(p, e))?;
+            let bytes = crate::files::read(p, crate::files::Limit::Model)?;
             Ok((bytes.into(), p.display().to_string()))
         }
         ModelSource::Bytes { bytes, name } => Ok((bytes.into(), name.to_owned())),

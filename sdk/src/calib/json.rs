@@ -162,5 +162,5 @@ pub fn to_string(rig: &Rig) -> String {
 /// Write a rig to `path` as pvhpose rig JSON.
 pub fn save(rig: &Rig, path: impl AsRef<Path>) -> Result<()> {
     let path = path.as_ref();
-    std::fs::write(path, to_string(rig) + "\n").map_err(|e| Error::io(path, e))
+    crate::files::write(path, (to_string(rig) + "\n").as_bytes())
 }

@@ -86,7 +86,7 @@ pub struct LoadOptions {
 /// Read `path`, recognising its format from its content.
 pub fn load(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Rig> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = crate::files::read_to_string(path, crate::files::Limit::Calibration)?;
     parse(&text, path, opts)
 }
 
