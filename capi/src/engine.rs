@@ -23,7 +23,7 @@ pub struct pvh_engine {
 
 /// Most matte entries `pvh_engine_process` reads (a bound on what its pointer must hold,
 /// above any rig's camera count).
-const MAX_MATTES: usize = 4096;
+use sdk::rig::MAX_CAMERAS as MAX_MATTES;
 
 /// Create an engine for `rig` (copied) with `options` (copied; NULL: the defaults of
 /// `pvh_engine_options_new`). Loads and checks the models. Free with

@@ -109,7 +109,7 @@ pub struct pvh_rig {
 }
 
 /// Most cameras `pvh_rig_new` takes (a bound on what the caller's pointer must hold).
-const MAX_CAMERAS: usize = 1024;
+use sdk::rig::MAX_CAMERAS;
 
 /// Load a rig from a calibration file of any format pvhpose reads (CMU Panoptic JSON,
 /// TotalCapture `calibration.cal`, pvhpose rig JSON), recognised from its content.

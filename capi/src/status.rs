@@ -65,7 +65,9 @@ fn status_of(e: &Error) -> pvh_status {
         Error::InvalidGrid(_) => PVH_STATUS_INVALID_GRID,
         Error::InvalidModel { .. } => PVH_STATUS_INVALID_MODEL,
         Error::ModelMismatch { .. } => PVH_STATUS_MODEL_MISMATCH,
-        Error::Backend { .. } | Error::TensorLength { .. } => PVH_STATUS_BACKEND,
+        Error::Backend { .. } | Error::TensorLength { .. } | Error::NonFinite { .. } => {
+            PVH_STATUS_BACKEND
+        }
         Error::OrtLibrary { .. } => PVH_STATUS_ORT_LIBRARY,
         Error::Io { .. } => PVH_STATUS_IO,
         _ => PVH_STATUS_INVALID_ARGUMENT,

@@ -7,13 +7,15 @@ pub fn image(bytes: &[u8]) -> Result<image::DynamicImage, String> {
     let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| e.to_string())?;
-    let format = reader.format().ok_or(
-        "not an image this tool reads; expected PNG, JPEG, PGM or PPM".to_string(),
-    )?;
+    let format = reader
+        .format()
+        .ok_or("not an image this tool reads; expected PNG, JPEG, PGM or PPM".to_string())?;
     if format == image::ImageFormat::Jpeg && !jpeg_is_whole(bytes) {
-        return Err("a truncated JPEG (no end-of-image marker after its last scan); \
+        return Err(
+            "a truncated JPEG (no end-of-image marker after its last scan); \
                     expected a whole file"
-            .into());
+                .into(),
+        );
     }
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(pvhpose::camera::MAX_IMAGE_SIDE);

@@ -61,7 +61,10 @@ where
     [P::Subpixel]: image::EncodableLayout,
 {
     let mut bytes = Vec::new();
-    img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+    img.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(pvhpose::files::write(path, &bytes)?)
 }

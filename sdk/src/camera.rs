@@ -13,6 +13,23 @@ use crate::error::{Error, Result};
 /// field mix-up (a focal length read as a width, say).
 pub const MAX_IMAGE_SIDE: u32 = 1 << 15;
 
+/// Farthest a camera, a capture volume or a box may be from the world origin, metres
+/// (10 km). A rig is a room, a stage or a pitch; more is a unit mix-up (millimetres read
+/// as metres) or a damaged file, and projections that far off lose their precision.
+pub const MAX_COORDINATE_M: f64 = 1.0e4;
+
+/// Focal lengths accepted, as multiples of the image's longer side: 1/100 (a field of
+/// view of 179.4 degrees, beyond any pinhole lens) to 1000 (0.06 degrees, beyond any
+/// telephoto).
+pub const FOCAL_RANGE_SIDES: (f64, f64) = (0.01, 1000.0);
+
+/// Largest radial (k1, k2, k3) and tangential (p1, p2) distortion coefficients accepted.
+/// Fisheye-like lenses calibrated with OpenCV's model reach tens; tangential terms are
+/// thousandths.
+pub const MAX_RADIAL: f64 = 1.0e4;
+/// See [`MAX_RADIAL`].
+pub const MAX_TANGENTIAL: f64 = 1.0;
+
 /// Pinhole intrinsics in pixels. `skew` is the K[0][1] term (zero for nearly every
 /// modern camera; CMU Panoptic calibrations carry a fraction of a pixel).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -270,36 +287,74 @@ impl Camera {
             cy,
             skew,
         } = intrinsics;
+        if let Some(bad) = name
+            .chars()
+            .find(|c| c.is_control() || *c == '/' || *c == '\\')
+        {
+            return Err(Error::camera(
+                &name,
+                "name",
+                format!(
+                    "holds {bad:?}; expected a name without path separators or control \
+                     characters (names become file names)"
+                ),
+            ));
+        }
+        if name == "." || name == ".." {
+            return Err(Error::camera(
+                &name,
+                "name",
+                "expected a name, not a folder",
+            ));
+        }
+        let side = f64::from(width.max(height));
+        let (lo, hi) = (FOCAL_RANGE_SIDES.0 * side, FOCAL_RANGE_SIDES.1 * side);
         for (field, v) in [("fx", fx), ("fy", fy)] {
-            if !v.is_finite() || v <= 0.0 {
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
                 return Err(Error::camera(
                     &name,
                     field,
-                    format!("{v}; expected a finite focal length > 0 in pixels"),
+                    format!(
+                        "{v}; expected a focal length of {lo} to {hi} pixels for a \
+                         {width}x{height} image (a field of view of 0.06 to 179 degrees)"
+                    ),
                 ));
             }
         }
-        for (field, v) in [("cx", cx), ("cy", cy), ("skew", skew)] {
-            if !v.is_finite() {
+        // The principal point may lie off a cropped image, not ten images away.
+        for (field, v, len) in [("cx", cx, width), ("cy", cy, height)] {
+            let len = f64::from(len);
+            if !(v.is_finite() && v.abs() <= 10.0 * len.max(side)) {
                 return Err(Error::camera(
                     &name,
                     field,
-                    format!("{v}; expected a finite number of pixels"),
+                    format!(
+                        "{v}; expected a finite principal point within ten image sides \
+                         ({}) of the image",
+                        10.0 * len.max(side)
+                    ),
                 ));
             }
         }
-        for (field, v) in [
-            ("k1", distortion.k1),
-            ("k2", distortion.k2),
-            ("p1", distortion.p1),
-            ("p2", distortion.p2),
-            ("k3", distortion.k3),
+        if !(skew.is_finite() && skew.abs() <= fx) {
+            return Err(Error::camera(
+                &name,
+                "skew",
+                format!("{skew}; expected a finite skew no larger than fx ({fx}) in pixels"),
+            ));
+        }
+        for (field, v, max) in [
+            ("k1", distortion.k1, MAX_RADIAL),
+            ("k2", distortion.k2, MAX_RADIAL),
+            ("p1", distortion.p1, MAX_TANGENTIAL),
+            ("p2", distortion.p2, MAX_TANGENTIAL),
+            ("k3", distortion.k3, MAX_RADIAL),
         ] {
-            if !v.is_finite() {
+            if !(v.is_finite() && v.abs() <= max) {
                 return Err(Error::camera(
                     &name,
                     field,
-                    format!("{v}; expected a finite distortion coefficient"),
+                    format!("{v}; expected a finite distortion coefficient within +-{max}"),
                 ));
             }
         }
@@ -315,6 +370,21 @@ impl Camera {
                 &name,
                 "t",
                 "contains NaN or infinity; expected a finite translation in metres",
+            ));
+        }
+        // |t| is the camera centre's distance from the world origin (R is a rotation);
+        // the largest component first, so that 1e308 is not squared into infinity.
+        let far = translation.amax();
+        if far > MAX_COORDINATE_M || translation.norm() > MAX_COORDINATE_M {
+            return Err(Error::camera(
+                &name,
+                "t",
+                format!(
+                    "{:?} puts the camera {:.3e} m or more from the world origin; expected at \
+                     most {MAX_COORDINATE_M} m (metres, not millimetres?)",
+                    translation.as_slice(),
+                    far
+                ),
             ));
         }
         let rtr_err = (rotation.transpose() * rotation - Matrix3::identity())

@@ -35,7 +35,7 @@ use nalgebra::{Point3, Vector3};
 use crate::backend::{self, BackendOptions, Network};
 use crate::background::{BackgroundOptions, BackgroundSubtractor, CleanPlate, RgbImage};
 use crate::error::{Error, Result};
-use crate::front::{FrontEnd, FrontOptions};
+use crate::front::{FrontEnd, FrontOptions, ViewScreen};
 use crate::grid::Grid;
 use crate::locate::LocateOptions;
 use crate::matte::MatteView;
@@ -258,6 +258,8 @@ pub struct Engine {
     /// Frames since the last search of the whole volume.
     since_full: usize,
     tracker: Tracker,
+    /// Drops the views that failed each frame.
+    screen: ViewScreen,
     clock: StageClock,
     subtractor: BackgroundSubtractor,
     bg_mattes: Vec<Vec<f32>>,
@@ -361,6 +363,7 @@ impl Engine {
             previous: Vec::with_capacity(64),
             since_full: 0,
             tracker: Tracker::new(o.max_people, o.track_radius),
+            screen: ViewScreen::with_capacity(rig.len()),
             clock: StageClock::new(),
             subtractor: BackgroundSubtractor::new(o.background.clone())?,
             bg_mattes,
@@ -376,6 +379,12 @@ impl Engine {
     /// The options in use.
     pub fn options(&self) -> &EngineOptions {
         &self.opts
+    }
+
+    /// Which cameras the last frame dropped as failed (lit all over, NaN, dark while the
+    /// others see someone; [`ViewScreen::screen`]), in rig order.
+    pub fn failed_views(&self) -> &[bool] {
+        self.screen.failed()
     }
 
     /// What the autoencoder says about itself.
@@ -425,8 +434,12 @@ impl Engine {
         self.clock.begin();
         self.count = 0;
         self.front.check_mattes(frame.mattes)?;
+        // A view that failed this frame (lit all over, NaN, dark while the others see
+        // someone) abstains, as an absent one does.
+        let screened = self.screen.screen(frame.mattes);
+        let mattes: &[MatteView<'_>] = &screened;
         self.clock.lap(Stage::Pvh);
-        if frame.mattes.iter().all(|m| m.is_absent()) {
+        if mattes.iter().all(|m| m.is_absent()) {
             // No evidence at all: nobody, and the tracks wait for the next frame.
             self.clock.finish(Stage::Lstm);
             return Ok(&self.people[..0]);
@@ -457,7 +470,7 @@ impl Engine {
                     && self.opts.locate.refine_res > 0;
                 let mut found_all = false;
                 if near {
-                    let (all, found) = self.front.find_near(frame.mattes, &self.previous)?;
+                    let (all, found) = self.front.find_near(mattes, &self.previous)?;
                     found_all = all;
                     if all {
                         self.previous.clear();
@@ -467,7 +480,7 @@ impl Engine {
                 if found_all {
                     self.since_full += 1;
                 } else {
-                    let found = self.front.find(frame.mattes)?;
+                    let found = self.front.find(mattes)?;
                     self.previous.clear();
                     self.previous.extend_from_slice(found);
                     self.since_full = 0;
@@ -478,7 +491,7 @@ impl Engine {
         }
         self.clock.lap(Stage::Locate);
         for p in 0..self.centers.len() {
-            self.run_person(p, frame.mattes)?;
+            self.run_person(p, mattes)?;
         }
         // Only now, with every person computed, do the tracks move on.
         let n = self.centers.len();
@@ -493,7 +506,7 @@ impl Engine {
             let person = &mut self.people[p];
             (person.quality, person.joint_quality) = crate::quality::silhouette_support(
                 self.front.pvh().cameras(),
-                frame.mattes,
+                mattes,
                 &person.joints,
             );
         }

@@ -105,6 +105,19 @@ pub enum Error {
         /// What was wrong, and what was expected.
         problem: String,
     },
+    /// A network gave NaN or infinity (a broken input or a model that passed its checks
+    /// and still diverges); the outputs are not used.
+    #[error("model {origin}: {tensor} holds {value} at index {index}; expected finite values")]
+    NonFinite {
+        /// Where the model came from.
+        origin: String,
+        /// Which output, with its name and shape.
+        tensor: String,
+        /// The first non-finite value's index in the flat buffer.
+        index: usize,
+        /// The value (NaN, inf or -inf).
+        value: f32,
+    },
     /// A buffer handed to a network has the wrong number of values.
     #[error("model {origin}: {tensor}: expected {expected} f32 values, got {got}")]
     TensorLength {

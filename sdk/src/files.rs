@@ -114,10 +114,7 @@ pub fn read(path: impl AsRef<Path>, limit: Limit) -> Result<Vec<u8>> {
         return Err(io_error(
             path,
             io::ErrorKind::InvalidInput,
-            format!(
-                "{}; expected a regular file",
-                describe(&meta.file_type())
-            ),
+            format!("{}; expected a regular file", describe(&meta.file_type())),
         ));
     }
     let cap = limit.bytes();
@@ -361,9 +358,14 @@ mod tests {
         let f = d.join("big.json");
         std::fs::write(&f, vec![b' '; (Limit::Calibration.bytes() + 1) as usize]).unwrap();
         let e = read(&f, Limit::Calibration).unwrap_err();
-        let Error::Io { source, .. } = &e else { panic!("{e}") };
+        let Error::Io { source, .. } = &e else {
+            panic!("{e}")
+        };
         assert_eq!(source.kind(), io::ErrorKind::FileTooLarge, "{e}");
-        assert_eq!(read(&f, Limit::Motion).unwrap().len() as u64, Limit::Calibration.bytes() + 1);
+        assert_eq!(
+            read(&f, Limit::Motion).unwrap().len() as u64,
+            Limit::Calibration.bytes() + 1
+        );
     }
 
     #[test]
@@ -372,7 +374,12 @@ mod tests {
         let victim = d.join("victim");
         std::fs::write(&victim, b"precious").unwrap();
         // Every name a predictable writer might use.
-        for n in ["out.ply.partial", "out.ply.part", "out.ply.tmp", ".out.ply.tmp"] {
+        for n in [
+            "out.ply.partial",
+            "out.ply.part",
+            "out.ply.tmp",
+            ".out.ply.tmp",
+        ] {
             symlink(&victim, d.join(n)).unwrap();
         }
         write(d.join("out.ply"), b"ply data").unwrap();
@@ -399,16 +406,29 @@ mod tests {
         symlink(&victim, &link).unwrap();
         let fifo = d.join("fifo.ply");
         mkfifo(&fifo);
-        for target in [link.as_path(), fifo.as_path(), d.as_path(), Path::new("/dev/null")] {
+        for target in [
+            link.as_path(),
+            fifo.as_path(),
+            d.as_path(),
+            Path::new("/dev/null"),
+        ] {
             let e = write(target, b"x").unwrap_err().to_string();
             assert!(e.contains("pvhpose writes only to a new path"), "{e}");
         }
-        assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+        assert!(std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
         assert_eq!(std::fs::read(&victim).unwrap(), b"precious");
         use std::os::unix::fs::FileTypeExt;
-        assert!(std::fs::metadata("/dev/null").unwrap().file_type().is_char_device());
+        assert!(std::fs::metadata("/dev/null")
+            .unwrap()
+            .file_type()
+            .is_char_device());
         // A missing folder is not made.
-        let e = write(d.join("no/such/out.ply"), b"x").unwrap_err().to_string();
+        let e = write(d.join("no/such/out.ply"), b"x")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("expected an existing folder"), "{e}");
         assert!(!d.join("no").exists());
     }
@@ -419,7 +439,10 @@ mod tests {
         create_dir(d.join("out")).unwrap();
         create_dir(d.join("out")).unwrap();
         let e = create_dir(d.join("a/b")).unwrap_err().to_string();
-        assert!(e.contains("makes the output folder, not its parents"), "{e}");
+        assert!(
+            e.contains("makes the output folder, not its parents"),
+            "{e}"
+        );
         assert!(!d.join("a").exists());
         std::fs::write(d.join("f"), b"").unwrap();
         assert!(create_dir(d.join("f")).is_err());

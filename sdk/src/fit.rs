@@ -12,10 +12,14 @@ use crate::rig::{Rig, UpAxis};
 
 /// Whether a `w x h` image is a `cw x ch` camera's image scaled by one factor and rounded
 /// to whole pixels, as resizing tools do: one side follows from the other at the camera's
-/// aspect ratio, to the nearest pixel.
+/// aspect ratio, to the nearest pixel (120x68 of 480x270: 67.5 rounded). A size within
+/// 1 % of the camera's on both sides is no resize but a crop or another camera (479x269
+/// or 479x270 of 480x270), and is refused.
 fn is_scaled_copy(cw: u32, ch: u32, w: u32, h: u32) -> bool {
     let (cw, ch, w, h) = (cw as f64, ch as f64, w as f64, h as f64);
-    (w * ch / cw).round() == h || (h * cw / ch).round() == w
+    let follows = (w * ch / cw).round() == h || (h * cw / ch).round() == w;
+    let resized = (w / cw - 1.0).abs() >= 0.01 || (h / ch - 1.0).abs() >= 0.01;
+    follows && resized
 }
 
 impl Camera {
@@ -30,15 +34,28 @@ impl Camera {
             return Ok(self.clone());
         }
         if width == 0 || height == 0 || !is_scaled_copy(cw, ch, width, height) {
-            let at_width = (width as f64 * ch as f64 / cw as f64).round();
+            let copies: Vec<String> = [2, 3, 4]
+                .iter()
+                .map(|&d| {
+                    let at = |v: u32| (v as f64 / d as f64).round() as u32;
+                    (at(cw), at(ch))
+                })
+                .filter(|&(w, h)| w > 0 && h > 0 && is_scaled_copy(cw, ch, w, h))
+                .map(|(w, h)| format!("{w}x{h}"))
+                .collect();
             return Err(Error::InvalidImage {
                 camera: self.name().to_string(),
                 problem: format!(
                     "{width}x{height} is neither the calibrated {cw}x{ch} nor a scaled copy of it \
-                     (aspect ratio {:.4}, the camera's {:.4}); expected {cw}x{ch}, or the \
-                     camera's aspect ratio to the nearest pixel ({width}x{at_width} at that width)",
+                     (aspect ratio {:.4}, the camera's {:.4}); expected {cw}x{ch}, or a copy \
+                     scaled by one factor with both sides rounded to the nearest pixel ({})",
                     width as f64 / height.max(1) as f64,
                     cw as f64 / ch as f64,
+                    if copies.is_empty() {
+                        "none at 1/2, 1/3, 1/4".to_string()
+                    } else {
+                        copies.join(", ")
+                    }
                 ),
             });
         }
@@ -174,7 +191,12 @@ mod tests {
         let e = q.fit_to_image(479, 270).unwrap_err();
         let msg = e.to_string();
         assert!(msg.contains("479x270") && msg.contains("480x270"), "{msg}");
-        assert!(msg.contains("479x269 at that width"), "{msg}");
+        assert!(msg.contains("240x135, 160x90, 120x68"), "{msg}");
+        // The old rule took 479x269 (the height at that width, 269.4, rounded) for a copy.
+        assert!(q.fit_to_image(479, 269).is_err());
+        for (w, h) in [(240, 135), (160, 90), (120, 68)] {
+            assert!(q.fit_to_image(w, h).is_ok(), "{w}x{h}");
+        }
         assert!(q.fit_to_image(480, 271).is_err());
         assert!(q.fit_to_image(0, 0).is_err());
         assert!(q.fit_to_image(480, 0).is_err());

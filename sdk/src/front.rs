@@ -9,6 +9,7 @@
 //!        ─> FrontEnd::grid + FrontEnd::build_input ─> input PVH per person
 //! ```
 
+use std::borrow::Cow;
 use std::sync::Arc;
 
 use nalgebra::Point3;
@@ -25,6 +26,79 @@ use crate::workers::Workers;
 /// box centre lies within this many box edges of it: far enough for any pose inside the
 /// box, near enough that a neighbour's box is not taken for it.
 pub const MATCH_RADIUS_EDGES: f64 = 0.6;
+
+/// A view lit over this share of its pixels ([`MatteView::lit_share`]) has failed for
+/// the frame (a lamp or the sun in view, an exposure swing, a matting fault): no person
+/// fills 90 % of a wide-baseline camera's image, and a hull that tolerates one camera
+/// cannot outvote one that sees foreground everywhere (it makes phantom people).
+pub const FAILED_LIT_SHARE: f32 = 0.9;
+
+/// Finds the views that failed this frame and drops them ([`ViewScreen::screen`]).
+/// Holds its buffers, so a frame allocates nothing while every view is usable.
+#[derive(Clone, Debug, Default)]
+pub struct ViewScreen {
+    share: Vec<f32>,
+    failed: Vec<bool>,
+}
+
+impl ViewScreen {
+    /// Buffers for a rig of `cameras`.
+    pub fn with_capacity(cameras: usize) -> ViewScreen {
+        ViewScreen {
+            share: Vec::with_capacity(cameras),
+            failed: Vec::with_capacity(cameras),
+        }
+    }
+
+    /// `mattes` with each view that failed this frame made absent ([`MatteView::absent`]):
+    /// one lit almost all over ([`FAILED_LIT_SHARE`]), one holding NaN, and one with no
+    /// foreground at all while at least half of the other views (and two or more) see
+    /// someone. Borrows `mattes` unchanged when every view is usable.
+    pub fn screen<'m>(&mut self, mattes: &'m [MatteView<'m>]) -> Cow<'m, [MatteView<'m>]> {
+        self.share.clear();
+        self.share.extend(mattes.iter().map(MatteView::lit_share));
+        self.failed.clear();
+        self.failed.extend(
+            self.share
+                .iter()
+                .map(|s| s.is_nan() || *s > FAILED_LIT_SHARE),
+        );
+        let usable = || {
+            mattes
+                .iter()
+                .zip(&self.failed)
+                .zip(&self.share)
+                .filter(|((m, f), _)| !m.is_absent() && !**f)
+        };
+        let present = usable().count();
+        let seeing = usable().filter(|(_, s)| **s > 0.0).count();
+        // A dark view is failed when the others (at least half, at least two) see
+        // someone.
+        let others = present.saturating_sub(1);
+        if seeing >= 2 && 2 * seeing >= others {
+            for ((m, f), s) in mattes.iter().zip(&mut self.failed).zip(&self.share) {
+                if !m.is_absent() && *s == 0.0 {
+                    *f = true;
+                }
+            }
+        }
+        if !self.failed.contains(&true) {
+            return Cow::Borrowed(mattes);
+        }
+        Cow::Owned(
+            mattes
+                .iter()
+                .zip(&self.failed)
+                .map(|(m, &f)| if f { MatteView::absent() } else { *m })
+                .collect(),
+        )
+    }
+
+    /// Which views the last [`ViewScreen::screen`] dropped, in rig order.
+    pub fn failed(&self) -> &[bool] {
+        &self.failed
+    }
+}
 
 /// Settings of the front half. `Default` is what the bundled models were trained with,
 /// and what [`crate::EngineOptions`] uses.

@@ -10,6 +10,11 @@ use ndarray::Array3;
 use crate::error::{Error, Result};
 use crate::rig::Rig;
 
+/// Smallest grid edge accepted, metres (1 mm: no body part is smaller).
+pub const MIN_EDGE_M: f64 = 1e-3;
+/// Largest grid edge accepted, metres.
+pub const MAX_EDGE_M: f64 = 1000.0;
+
 /// Largest resolution accepted (1024^3 f32 is already 4 GiB).
 pub const MAX_RES: usize = 1024;
 
@@ -31,15 +36,20 @@ impl Grid {
         res: usize,
         rotation: Rotation3<f64>,
     ) -> Result<Grid> {
-        if !center.coords.iter().all(|v| v.is_finite()) {
+        let far = crate::camera::MAX_COORDINATE_M;
+        if !center
+            .coords
+            .iter()
+            .all(|v| v.is_finite() && v.abs() <= far)
+        {
             return Err(Error::InvalidGrid(format!(
-                "centre {:?} is not finite; expected a point in metres",
+                "centre {:?}; expected a finite point in metres within {far} m of the origin",
                 center.coords.as_slice()
             )));
         }
-        if !edge.is_finite() || edge <= 0.0 || edge > 1000.0 {
+        if !(edge.is_finite() && (MIN_EDGE_M..=MAX_EDGE_M).contains(&edge)) {
             return Err(Error::InvalidGrid(format!(
-                "edge {edge} m; expected a finite length in (0, 1000] metres"
+                "edge {edge} m; expected {MIN_EDGE_M} to {MAX_EDGE_M} metres"
             )));
         }
         if res == 0 || res > MAX_RES {

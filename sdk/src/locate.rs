@@ -360,10 +360,13 @@ impl Locator {
                 format!("{}; expected cubic metres >= 0", opts.min_volume),
             ));
         }
-        if !(opts.box_edge.is_finite() && opts.box_edge > 0.0) {
+        if !(opts.box_edge.is_finite() && (0.1..=100.0).contains(&opts.box_edge)) {
             return Err(Error::arg(
                 "box_edge",
-                format!("{}; expected metres > 0", opts.box_edge),
+                format!(
+                    "{} m; expected a person's box, 0.1 to 100 metres (2.2 by default)",
+                    opts.box_edge
+                ),
             ));
         }
         if opts.refine_res > 256 {

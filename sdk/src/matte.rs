@@ -155,6 +155,30 @@ impl<'a> MatteView<'a> {
         }
     }
 
+    /// The share of foreground (> 0.5) among about 256 x 256 pixels spread evenly over
+    /// the image: cheap enough for every frame, fine enough to see a child far off in an
+    /// HD view (one sample every 8 pixels). NaN when a sampled value is not a number, 0
+    /// when absent.
+    pub fn lit_share(&self) -> f32 {
+        if self.is_absent() {
+            return 0.0;
+        }
+        let step_x = (self.width / 256).max(1);
+        let step_y = (self.height / 256).max(1);
+        let (mut lit, mut all) = (0u32, 0u32);
+        for y in (step_y / 2..self.height).step_by(step_y as usize) {
+            for x in (step_x / 2..self.width).step_by(step_x as usize) {
+                match self.get(x, y) {
+                    Some(v) if v.is_nan() => return f32::NAN,
+                    Some(v) => lit += u32::from(v > 0.5),
+                    None => {}
+                }
+                all += 1;
+            }
+        }
+        lit as f32 / all.max(1) as f32
+    }
+
     /// Whether the camera is absent this frame ([`MatteView::absent`]).
     pub fn is_absent(&self) -> bool {
         matches!(self.data, Data::Absent)

@@ -308,6 +308,99 @@ fn invalid(origin: &str, problem: impl Into<String>) -> Error {
     }
 }
 
+/// ONNX IR versions pvhpose reads: 3 (ONNX 1.0) to 12; its exporters write 8.
+pub const IR_VERSIONS: std::ops::RangeInclusive<i64> = 3..=12;
+/// Versions of the default operator set (`ai.onnx`) pvhpose reads; its exporters write 17.
+pub const OPSET_VERSIONS: std::ops::RangeInclusive<i64> = 7..=23;
+
+/// The IR version and the default operator set's version, which every backend relies on
+/// to read the ops as ONNX defines them.
+fn check_versions(proto: &pb::ModelProto, origin: &str) -> Result<()> {
+    if !IR_VERSIONS.contains(&proto.ir_version) {
+        return Err(invalid(
+            origin,
+            format!(
+                "ONNX IR version {}; expected {} to {}",
+                proto.ir_version,
+                IR_VERSIONS.start(),
+                IR_VERSIONS.end()
+            ),
+        ));
+    }
+    let default: Vec<i64> = proto
+        .opset_import
+        .iter()
+        .filter(|o| o.domain.is_empty() || o.domain == "ai.onnx")
+        .map(|o| o.version)
+        .collect();
+    match default[..] {
+        [v] if OPSET_VERSIONS.contains(&v) => Ok(()),
+        [v] => Err(invalid(
+            origin,
+            format!(
+                "default operator set (ai.onnx) version {v}; expected {} to {}",
+                OPSET_VERSIONS.start(),
+                OPSET_VERSIONS.end()
+            ),
+        )),
+        _ => Err(invalid(
+            origin,
+            format!(
+                "{} imports of the default operator set (ai.onnx); expected exactly one",
+                default.len()
+            ),
+        )),
+    }
+}
+
+/// Refuses NaN and infinite weights (initialisers and Constant nodes, f32 and f64): a
+/// model with one would give NaN poses on every frame. A scan of the file's weights
+/// once, at load.
+fn check_weights(graph: &pb::GraphProto, origin: &str) -> Result<()> {
+    use pb::tensor_proto::DataType;
+    let constants = graph.node.iter().flat_map(|n| {
+        n.attribute
+            .iter()
+            .filter_map(|a| a.t.as_ref().map(|t| (n.name.as_str(), t)))
+    });
+    let tensors = graph
+        .initializer
+        .iter()
+        .map(|t| (t.name.as_str(), t))
+        .chain(constants);
+    for (name, t) in tensors {
+        let bad = if t.data_type == DataType::Float as i32 {
+            let raw = t
+                .raw_data
+                .chunks_exact(4)
+                .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]) as f64);
+            raw.chain(t.float_data.iter().map(|&v| v as f64))
+                .enumerate()
+                .find(|(_, v)| !v.is_finite())
+        } else if t.data_type == DataType::Double as i32 {
+            let raw = t
+                .raw_data
+                .chunks_exact(8)
+                .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]));
+            raw.chain(t.double_data.iter().copied())
+                .enumerate()
+                .find(|(_, v)| !v.is_finite())
+        } else {
+            None
+        };
+        if let Some((i, v)) = bad {
+            return Err(invalid(
+                origin,
+                format!(
+                    "weight tensor `{name}` holds {v} at index {i}; expected finite weights \
+                     (the file is damaged, or training diverged)"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Decodes the protobuf and validates its metadata against itself and the graph. The
 /// backends keep the decoded proto to build their networks from.
 pub(crate) fn decode(bytes: &[u8], origin: &str) -> Result<(ModelInfo, pb::ModelProto)> {
@@ -331,12 +424,21 @@ fn validate(proto: &pb::ModelProto, origin: &str) -> Result<ModelInfo> {
             "not an ONNX model: it decodes as protobuf but has no graph; expected an ONNX file",
         )
     })?;
+    check_versions(proto, origin)?;
     let mut props = BTreeMap::new();
     for p in &proto.metadata_props {
-        props
-            .entry(p.key.clone())
-            .or_insert_with(|| p.value.clone());
+        if props.insert(p.key.clone(), p.value.clone()).is_some() {
+            return Err(invalid(
+                origin,
+                format!(
+                    "metadata key `{}` appears more than once; expected each key once (which \
+                     one is meant is unknowable)",
+                    p.key
+                ),
+            ));
+        }
     }
+    check_weights(graph, origin)?;
     if !props.keys().any(|k| k.starts_with("pvhpose.")) {
         let keys: Vec<&str> = props.keys().map(String::as_str).collect();
         return Err(invalid(

@@ -146,7 +146,17 @@ impl Aabb {
         }
     }
     fn validate(&self) -> Result<()> {
+        let far = crate::camera::MAX_COORDINATE_M;
         for i in 0..3 {
+            if self.min[i].abs() > far || self.max[i].abs() > far {
+                return Err(Error::arg(
+                    "capture_volume",
+                    format!(
+                        "min {:?} max {:?}; expected corners within {far} m of the world origin",
+                        self.min, self.max
+                    ),
+                ));
+            }
             if !self.min[i].is_finite() || !self.max[i].is_finite() || self.min[i] >= self.max[i] {
                 return Err(Error::arg(
                     "capture_volume",
@@ -172,6 +182,11 @@ impl std::fmt::Display for Aabb {
     }
 }
 
+/// Most cameras in a rig: every loader, the C ABI and the engine hold to this one limit,
+/// checked when a rig is made. CMU Panoptic's dome, the largest rig pvhpose reads, has 531
+/// sensors.
+pub const MAX_CAMERAS: usize = 1024;
+
 /// A validated set of uniquely named cameras in one world frame, in metres.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rig {
@@ -187,6 +202,12 @@ impl Rig {
             return Err(Error::InvalidRig(
                 "no cameras; expected at least one".into(),
             ));
+        }
+        if cameras.len() > MAX_CAMERAS {
+            return Err(Error::InvalidRig(format!(
+                "{} cameras; expected at most {MAX_CAMERAS}",
+                cameras.len()
+            )));
         }
         let mut names: Vec<&str> = cameras.iter().map(|c| c.name()).collect();
         names.sort_unstable();

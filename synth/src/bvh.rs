@@ -286,14 +286,23 @@ impl<'a> Tokens<'a> {
             Error::syntax(
                 file,
                 t.line,
-                format!("{what}: `{}` is not a finite number", t.text),
+                format!(
+                    "{what}: `{}`; expected a finite number within +-{MAX_VALUE}",
+                    t.text
+                ),
             )
         })
     }
 }
 
+/// Largest magnitude of any number in a BVH file (offsets in file units, positions,
+/// angles in degrees): a kilometre in centimetres, thousands of turns. More is no body
+/// and no motion but a damaged or hostile file, and would overflow what is computed
+/// from it.
+pub const MAX_VALUE: f64 = 1.0e6;
+
 fn parse_number(s: &str) -> Option<f64> {
-    s.parse::<f64>().ok().filter(|v| v.is_finite())
+    s.parse::<f64>().ok().filter(|v| v.abs() <= MAX_VALUE)
 }
 
 impl Bvh {
@@ -404,13 +413,13 @@ impl Bvh {
         let rest = time_text.trim().strip_prefix("Frame").map(str::trim_start);
         let frame_time = match rest.and_then(|r| r.strip_prefix("Time:")) {
             Some(v) => match parse_number(v.trim()) {
-                Some(t) if t > 0.0 => t,
+                Some(t) if (1e-4..=10.0).contains(&t) => t,
                 _ => {
                     return Err(Error::syntax(
                         name,
                         tl,
                         format!(
-                            "`Frame Time:` must be a number of seconds > 0, found `{}`",
+                            "`Frame Time:` must be 0.0001 to 10 seconds, found `{}`",
                             v.trim()
                         ),
                     ))
@@ -463,7 +472,7 @@ impl Bvh {
                                 name,
                                 ln,
                                 format!(
-                                    "frame {frame}, value {got} (channel {} of joint `{}`): `{t}` is not a finite number",
+                                    "frame {frame}, value {got} (channel {} of joint `{}`): `{t}`; expected a finite number within +-{MAX_VALUE}",
                                     channel_name(&joints, got - 1),
                                     channel_joint(&joints, got - 1)
                                 ),

@@ -167,5 +167,8 @@ fn write_manifest(
         "licence_note": "Samples made from Bandai-Namco motion inherit CC BY-NC 4.0 (non-commercial), and so do models trained on them.",
     });
     let text = serde_json::to_string_pretty(&manifest).unwrap_or_default() + "\n";
-    Ok(pvhpose::files::write(opts.out.join("manifest.json"), text.as_bytes())?)
+    Ok(pvhpose::files::write(
+        opts.out.join("manifest.json"),
+        text.as_bytes(),
+    )?)
 }

@@ -1125,13 +1125,17 @@ impl DeepMimicMotion {
             })?;
             let mut vals = Vec::with_capacity(arr.len());
             for (i, x) in arr.iter().enumerate() {
-                match x.as_f64().filter(|x| x.is_finite()) {
+                match x.as_f64().filter(|x| x.abs() <= crate::bvh::MAX_VALUE) {
                     Some(x) => vals.push(x),
                     None => {
                         return Err(Error::syntax(
                             name,
                             line_of(k),
-                            format!("keyframe {k}, value {i}: `{x}` is not a finite number"),
+                            format!(
+                                "keyframe {k}, value {i}: `{x}`; expected a finite number \
+                                 within +-{}",
+                                crate::bvh::MAX_VALUE
+                            ),
                         ))
                     }
                 }

@@ -203,15 +203,30 @@ fn malformed_numbers() {
     let e = err(&t.replace("OFFSET 3 0 0", "OFFSET 3 O 0"));
     assert_eq!(
         e,
-        "<memory>: line 12: OFFSET of `Arm`: `O` is not a finite number"
+        "<memory>: line 12: OFFSET of `Arm`: `O`; expected a finite number within +-1000000"
     );
     let e = err(&t.replace("1 2 3 90 0 0", "1 2 3 9O 0 0"));
     assert_eq!(
         e,
-        "<memory>: line 32: frame 0, value 4 (channel Zrotation of joint `Hips`): `9O` is not a finite number"
+        "<memory>: line 32: frame 0, value 4 (channel Zrotation of joint `Hips`): `9O`; expected a finite number within +-1000000"
     );
     let e = err(&t.replace("1 2 3 90 0 0", "1 2 nan 90 0 0"));
-    assert!(e.contains("`nan` is not a finite number"), "{e}");
+    assert!(e.contains("`nan`; expected a finite number"), "{e}");
+    // Values no body or motion can have (an outside probe's 1e20 and 1e308).
+    for huge in ["1e20", "1e308", "-2e6"] {
+        let e = err(&t.replace("OFFSET 3 0 0", &format!("OFFSET {huge} 0 0")));
+        assert!(
+            e.contains("expected a finite number within +-1000000"),
+            "{e}"
+        );
+        let e = err(&t.replace("1 2 3 90 0 0", &format!("1 2 {huge} 90 0 0")));
+        assert!(
+            e.contains("expected a finite number within +-1000000"),
+            "{e}"
+        );
+    }
+    let e = err(&t.replace("Frame Time: 0.04", "Frame Time: 1e-300"));
+    assert!(e.contains("must be 0.0001 to 10 seconds"), "{e}");
     let e = err(&t.replace("Frames: 2", "Frames: two"));
     assert!(
         e.contains("line 30: `Frames:` must be followed by a whole number of frames, found `two`"),
@@ -219,7 +234,7 @@ fn malformed_numbers() {
     );
     let e = err(&t.replace("Frame Time: 0.04", "Frame Time: -1"));
     assert!(
-        e.contains("`Frame Time:` must be a number of seconds > 0"),
+        e.contains("`Frame Time:` must be 0.0001 to 10 seconds"),
         "{e}"
     );
 }

@@ -81,6 +81,18 @@ pub(super) fn conv(
     if !matches!(a.string("auto_pad")?.as_deref(), None | Some("NOTSET")) {
         return Err("auto_pad is not supported; export with explicit pads".into());
     }
+    // Optional in ONNX; when given it must be what the weights say (tract refuses a
+    // contradiction too).
+    let kernel = a.ints("kernel_shape")?;
+    if !kernel.is_empty() {
+        let from_weights: Vec<i64> = w_shape.iter().skip(2).map(|&d| d as i64).collect();
+        if kernel != from_weights {
+            return Err(format!(
+                "kernel_shape {kernel:?} contradicts the weights' {from_weights:?} \
+                 (weights {w_shape:?})"
+            ));
+        }
+    }
     let strides = a.ints("strides")?;
     let pads = a.ints("pads")?;
     let conv = Conv3d::new(

@@ -322,7 +322,27 @@ pub(crate) fn guarded_run<T>(
                 panic_message(&*p)
             ),
         })
-    })
+    })?;
+    check_finite(info(net), outputs)
+}
+
+/// Every output value finite, else [`Error::NonFinite`] naming the first bad one: one
+/// pass over the outputs (a 128^3 volume is 2 M values, well under a millisecond).
+fn check_finite(info: &ModelInfo, outputs: &[&mut [f32]]) -> Result<()> {
+    for (buf, spec) in outputs.iter().zip(info.outputs()) {
+        if buf.iter().all(|v| v.is_finite()) {
+            continue;
+        }
+        if let Some((index, &value)) = buf.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(Error::NonFinite {
+                origin: info.origin().to_owned(),
+                tensor: format!("output {spec}"),
+                index,
+                value,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// A panic's message, for the errors that replace panics caught in a backend.

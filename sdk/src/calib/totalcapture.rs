@@ -82,10 +82,11 @@ pub fn parse(text: &str, path: &Path, opts: &LoadOptions) -> Result<Rig> {
     };
     let (_, head) = lines.numbers(2, "the header `num_cameras distortion_order`")?;
     let (n, order) = (head[0], head[1]);
-    if n.fract() != 0.0 || !(1.0..=1000.0).contains(&n) {
+    let most = crate::rig::MAX_CAMERAS;
+    if n.fract() != 0.0 || !(1.0..=most as f64).contains(&n) {
         return Err(Error::calib(
             path,
-            format!("line 1: {n} cameras; expected a whole number from 1 to 1000"),
+            format!("line 1: {n} cameras; expected a whole number from 1 to {most}"),
         ));
     }
     if order.fract() != 0.0 || !(0.0..=3.0).contains(&order) {
