@@ -41,7 +41,7 @@ fn main() {
     let pc = format!(
         "libdir={}\nincludedir={}\n\nName: pvhpose\nDescription: {}\nVersion: {}\n\
          Cflags: -I${{includedir}}\nLibs: -L${{libdir}} -lpvhpose\n\
-         Libs.private: -lpthread -ldl -lm -lrt\n",
+         Libs.private: -lpthread -ldl -lm -lrt -Wl,-z,noexecstack\n",
         libdir.display(),
         include.display(),
         std::env::var("CARGO_PKG_DESCRIPTION").unwrap_or_default(),

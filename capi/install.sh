@@ -75,7 +75,7 @@ Description: 3D human pose and up-scaled body volume from calibrated multi-camer
 Version: $version
 Cflags: -I\${includedir}
 Libs: -L\${libdir} -lpvhpose
-Libs.private: -lpthread -ldl -lm -lrt
+Libs.private: -lpthread -ldl -lm -lrt -Wl,-z,noexecstack
 PC
 echo "installed pvhpose $version into ${DESTDIR:-}$prefix:"
 ls -l "$dest_lib"/libpvhpose* "$dest_inc/pvhpose.h" "$dest_lib/pkgconfig/pvhpose.pc" | sed 's/^/  /'

@@ -81,6 +81,36 @@ fn compile(compiler: &str, std: &str, src: &str, out: &Path, link: &[String]) {
         "{compiler} {src} failed:\n{}",
         String::from_utf8_lossy(&o.stderr)
     );
+    let warnings = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !warnings.contains("executable stack"),
+        "{compiler} {src}:\n{warnings}"
+    );
+    assert_stack_not_executable(out);
+}
+
+/// A program linked against libpvhpose (shared or static) has a stack that is not
+/// executable: its `GNU_STACK` program header is `RW`, not `RWE`. One object without
+/// `.note.GNU-stack` in the archive (tract's assembly kernels had none before
+/// .cargo/config.toml's `--noexecstack`) would make it `RWE`.
+fn assert_stack_not_executable(exe: &Path) {
+    let o = Command::new("readelf")
+        .args(["-lW"])
+        .arg(exe)
+        .output()
+        .expect("readelf (binutils, installed with cc)");
+    let text = String::from_utf8_lossy(&o.stdout);
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("GNU_STACK"))
+        .unwrap_or_else(|| panic!("{}: no GNU_STACK header:\n{text}", exe.display()));
+    // GNU_STACK offset vaddr paddr filesz memsz FLAGS align
+    assert_eq!(
+        line.split_whitespace().nth(6),
+        Some("RW"),
+        "{}: {line}",
+        exe.display()
+    );
 }
 
 fn run(program: &Path, dir: &Path, wrapper: &[&str], envs: &[(&str, &str)]) -> String {
@@ -298,6 +328,7 @@ fn example_builds_against_the_installed_library(dir: &Path) {
             "example ({kind}): {}",
             String::from_utf8_lossy(&o.stderr)
         );
+        assert_stack_not_executable(&exe);
         let _ = std::fs::remove_file(dir.join("person0.ply"));
         // Its arguments: RIG_FILE MATTE_DIR FRAMES. The installed library only: the
         // build folder is not on the path.

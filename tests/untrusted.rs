@@ -377,3 +377,31 @@ fn values_no_real_rig_has_are_refused_naming_the_field() {
     .to_string();
     assert!(e.contains("expected 0.001 to 1000 metres"), "{e}");
 }
+
+/// The model fuzz target's seed (fuzz/corpus/model/tiny-x1.onnx, made by
+/// fuzz/make_corpus.py) is a valid pvhpose model that the native executor plans and runs,
+/// so the fuzzer starts from the paths past validation, and native and tract agree on it.
+#[test]
+fn the_fuzzers_tiny_model_loads_and_runs_on_native_and_tract() {
+    let path = data("../../fuzz/corpus/model/tiny-x1.onnx");
+    let mut outs = Vec::new();
+    for kind in [BackendKind::Native, BackendKind::Tract] {
+        let opts = BackendOptions {
+            kind,
+            threads: 1,
+            ..Default::default()
+        };
+        let mut net = backend::load(&path, &opts).unwrap();
+        let info = net.info().clone();
+        let input: Vec<f32> = (0..info.input().len())
+            .map(|i| (i % 7) as f32 / 6.0)
+            .collect();
+        let mut o: Vec<Vec<f32>> = info.outputs().iter().map(|o| vec![0.0; o.len()]).collect();
+        let mut bufs: Vec<&mut [f32]> = o.iter_mut().map(|v| &mut v[..]).collect();
+        net.run(&input, &mut bufs).unwrap();
+        outs.push(o);
+    }
+    for (a, b) in outs[0].iter().flatten().zip(outs[1].iter().flatten()) {
+        assert!((a - b).abs() < 1e-4, "{a} vs {b}");
+    }
+}
