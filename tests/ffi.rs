@@ -9,6 +9,7 @@
 //! frame under `--tool=none`, against 0.4 s without valgrind), and every vector kernel
 //! is tested against the portable one in pvhpose-native's own tests.
 
+use pvhpose_cli::clip::{write_for_c, ClipFrame};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -29,29 +30,14 @@ fn lib_dir() -> PathBuf {
 /// The clip, the rig and the bad inputs the programs read.
 fn write_inputs(dir: &Path, frames: usize) {
     let (gen, samples) = pvhpose_tests::held_out_run(21, frames, true);
-    pvhpose::calib::json::save(gen.rig(), dir.join("rig.json")).unwrap();
-    std::fs::write(
-        dir.join("frames.txt"),
-        format!("{frames} {}\n", gen.rig().len()),
-    )
-    .unwrap();
-    for (f, s) in samples.iter().enumerate() {
-        for (k, m) in s.mattes.as_ref().unwrap().iter().enumerate() {
-            let bytes: Vec<u8> = m.iter().map(|v| (v * 255.0).round() as u8).collect();
-            std::fs::write(dir.join(format!("frame{f}_cam{k}.u8")), bytes).unwrap();
-        }
-        let joints: Vec<String> = s
-            .joints_world
-            .iter()
-            .flatten()
-            .map(|v| format!("{v}"))
-            .collect();
-        std::fs::write(
-            dir.join(format!("frame{f}_joints.txt")),
-            joints.join(" ") + "\n",
-        )
-        .unwrap();
-    }
+    let clip: Vec<ClipFrame> = samples
+        .into_iter()
+        .map(|s| ClipFrame {
+            mattes: s.mattes.unwrap(),
+            joints: s.joints_world,
+        })
+        .collect();
+    write_for_c(dir, gen.rig(), &clip, None).unwrap();
     let bad = dir.join("bad-model");
     std::fs::create_dir_all(&bad).unwrap();
     let mut model = std::fs::read(root().join("onnx/pvhpose-x2.onnx")).unwrap();

@@ -43,6 +43,32 @@ pub use person::{pvh_engine_person, pvh_joint_name, pvh_person};
 pub use rig::{pvh_axis, pvh_camera_params, pvh_rig, pvh_unit};
 pub use status::{pvh_last_error, pvh_status, pvh_status_str};
 
+/// The C ABI as the capi fuzz target's body (`fuzz/bodies/capi.rs`) names it.
+#[cfg(test)]
+mod abi {
+    pub use crate::{engine::*, frame::*, mesh::*, options::*, person::*, rig::*, status::*};
+}
+
+/// The capi fuzz target's body, run by the test suite on its corpus and on mutations of
+/// it for a few seconds (the long runs are `cargo fuzz`'s: the README's "Fuzzing").
+#[cfg(test)]
+#[path = "../../fuzz/bodies/capi.rs"]
+mod fuzz_body;
+
+#[cfg(test)]
+#[path = "../../fuzz/mutate.rs"]
+mod mutate;
+
+#[cfg(test)]
+mod fuzz_short {
+    #[test]
+    fn c_abi_call_sequences_from_the_fuzz_corpus_and_mutations() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../fuzz/corpus/capi");
+        let n = super::mutate::run(dir, 0xC0FFEE, 200, super::fuzz_body::run);
+        assert!(n >= 200, "{n}");
+    }
+}
+
 /// The library version as "major.minor.patch" (static string; never NULL). Matches the
 /// `PVH_VERSION_*` macros of the header it was built with.
 #[no_mangle]

@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod bench_cmd;
 mod calib_cmd;
+mod clip_cmd;
 mod demo_cmd;
 mod eval_cmd;
 mod images;
@@ -52,6 +53,9 @@ enum Command {
     /// Time the engine end to end on 8 HD cameras: fps and ms per stage for each scale,
     /// backend and thread count, peak memory, multiply-adds per second.
     Bench(bench_cmd::BenchArgs),
+    /// Render a held-out clip (one person, then two) as raw mattes for C programs:
+    /// what examples/c/pvhpose_soak.c replays for 100,000 frames with faults.
+    Clip(clip_cmd::ClipArgs),
 }
 
 fn main() -> ExitCode {
@@ -64,6 +68,7 @@ fn main() -> ExitCode {
         Command::Demo(args) => demo_cmd::run(args),
         Command::Eval(args) => eval_cmd::run(args),
         Command::Bench(args) => bench_cmd::run(args),
+        Command::Clip(args) => clip_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -30,6 +30,16 @@ fn missing(program: &str, path: &Path) -> String {
 
 /// Width, height and frame count (None when the container does not say) of `path`.
 pub fn probe(path: &Path) -> CliResult<(u32, u32, Option<u64>)> {
+    // ffprobe and ffmpeg would wait on a FIFO or read a device for ever: regular files
+    // only, as everything else pvhpose reads (`pvhpose::files`).
+    let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if !meta.is_file() {
+        return Err(format!(
+            "{}: not a regular file; expected a video file",
+            path.display()
+        )
+        .into());
+    }
     let out = Command::new("ffprobe")
         .args([
             "-v",

@@ -1,22 +1,9 @@
 //! BVH text: parsed, its units guessed, retargeted onto pvhpose's 26 joints (forward
 //! kinematics over every frame), and written back out by the SDK's BVH writer.
+//! The body is `fuzz/bodies/bvh.rs`, shared with the short run in the test suite.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use pvhpose_synth::bvh::Bvh;
-use pvhpose_synth::retarget;
+#[path = "../bodies/bvh.rs"]
+mod body;
 
-fuzz_target!(|data: &[u8]| {
-    let text = String::from_utf8_lossy(data);
-    let Ok(bvh) = Bvh::parse(&text) else {
-        return;
-    };
-    let _ = bvh.all_positions(&pvhpose_synth::bvh::FkOptions::raw());
-    let Ok(units) = retarget::guess_units(&bvh) else {
-        return;
-    };
-    if let Ok(motion) = retarget::retarget_bvh(&bvh, units) {
-        let poses = &motion.frames[..motion.len().min(4)];
-        let _ = sdk::bvh::to_string(poses, motion.fps().max(1.0), sdk::Axis::PosZ);
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| body::run(data));

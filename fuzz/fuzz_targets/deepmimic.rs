@@ -1,33 +1,9 @@
 //! DeepMimic JSON: the input as a motion (retargeted with the humanoid3d character from
 //! tests/data, every frame through forward kinematics) and as a character.
+//! The body is `fuzz/bodies/deepmimic.rs`, shared with the short run in the test suite.
 #![no_main]
 
-use std::sync::OnceLock;
+#[path = "../bodies/deepmimic.rs"]
+mod body;
 
-use libfuzzer_sys::fuzz_target;
-use pvhpose_synth::retarget::{self, DeepMimicCharacter, DeepMimicMotion};
-
-fn character() -> &'static DeepMimicCharacter {
-    static C: OnceLock<DeepMimicCharacter> = OnceLock::new();
-    C.get_or_init(|| {
-        DeepMimicCharacter::parse_named(
-            include_str!("../../tests/data/mocap/deepmimic_humanoid3d_character.txt"),
-            "humanoid3d",
-        )
-        .expect("the shipped character parses")
-    })
-}
-
-fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else {
-        return;
-    };
-    if let Ok(m) = DeepMimicMotion::parse_named(text, "fuzz") {
-        let _ = retarget::retarget_deepmimic(character(), &m);
-    }
-    if let Ok(c) = DeepMimicCharacter::parse_named(text, "fuzz") {
-        let mut out = Vec::new();
-        let frame = vec![0.0; c.frame_len()];
-        let _ = c.fk_into(&frame, &mut out);
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| body::run(data));

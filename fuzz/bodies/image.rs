@@ -1,0 +1,17 @@
+//! The `image` fuzz target's body (see fuzz_targets/image.rs).
+
+use crate::decode;
+
+/// One input.
+pub fn run(data: &[u8]) {
+    let Ok(img) = decode::image(data) else {
+        return;
+    };
+    let grey = img.to_luma8();
+    let (w, h) = grey.dimensions();
+    if let Ok(m) = sdk::MatteView::u8(grey.as_raw(), w, h, w as usize) {
+        let share = m.lit_share();
+        assert!((0.0..=1.0).contains(&share), "{share}");
+        let _ = m.sample(w as f32 / 2.0, h as f32 / 2.0);
+    }
+}
