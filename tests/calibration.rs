@@ -258,7 +258,7 @@ fn validation_names_camera_and_field() {
     check(
         panoptic_with(|c| c["K"][1][1] = 0.0.into()),
         "fy",
-        "expected a finite focal length > 0",
+        "0; expected a focal length of 19.2 to 1920000 pixels",
     );
     check(
         panoptic_with(|c| c["resolution"][0] = 0.into()),
@@ -294,7 +294,8 @@ fn validation_names_camera_and_field() {
         "{e}"
     );
     assert!(
-        e.to_string().contains("NaN; expected a finite number"),
+        e.to_string()
+            .contains("NaN; expected a finite principal point"),
         "{e}"
     );
     let e = parse_str(&good.replacen("-0.12", "inf", 1)).unwrap_err();

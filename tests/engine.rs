@@ -302,11 +302,11 @@ fn absent_cameras_give_the_rig_without_them() {
     assert!(!e.process(&Frame::new(&views(&gen, s))).unwrap().is_empty());
 }
 
-/// A camera that fails for a frame (its matte lit all over, NaN, or dark while the others
-/// see the person) is dropped for that frame: the engine gives what it gives with that
-/// camera absent, bit for bit, and says which camera it dropped. Lit all over, the robust
-/// hull (which tolerates one camera) would otherwise make phantom people of the metres
-/// of hull that camera alone cannot carve.
+/// A camera that fails for a frame (its matte lit all over, or dark while the others see
+/// the person) is dropped for that frame: the engine gives what it gives with that camera
+/// absent, bit for bit, and says which camera it dropped. Lit all over, the robust hull
+/// (which tolerates one camera) would otherwise make phantom people of the metres of hull
+/// that camera alone cannot carve. A matte holding NaN stays the caller's error, named.
 #[test]
 fn a_failed_view_is_dropped_for_the_frame_not_made_into_phantoms() {
     const FRAMES: usize = 8;
@@ -314,21 +314,15 @@ fn a_failed_view_is_dropped_for_the_frame_not_made_into_phantoms() {
     let rig = gen.rig();
     let mut faulty = Engine::new(rig, EngineOptions::default()).unwrap();
     let mut absent = Engine::new(rig, EngineOptions::default()).unwrap();
+    let mut nans = Engine::new(rig, EngineOptions::default()).unwrap();
     let n = rig.cameras()[0].width() as usize * rig.cameras()[0].height() as usize;
     let lit = vec![1.0f32; n];
     let dark = vec![0.0f32; n];
-    let mut nan = vec![0.0f32; n];
-    nan[n / 2] = f32::NAN;
-    let nan_everywhere = vec![f32::NAN; n];
+    let nan = vec![f32::NAN; n];
     let (w, h) = (rig.cameras()[0].width(), rig.cameras()[0].height());
     for (i, s) in samples.iter().enumerate() {
         let k = i % rig.len();
-        for (name, bad) in [
-            ("lit", &lit),
-            ("dark", &dark),
-            ("nan", &nan_everywhere),
-            ("one nan", &nan),
-        ] {
+        for (name, bad) in [("lit", &lit), ("dark", &dark)] {
             let mut v = views(&gen, s);
             let mut without = v.clone();
             v[k] = MatteView::f32(bad, w, h, w as usize).unwrap();
@@ -336,14 +330,6 @@ fn a_failed_view_is_dropped_for_the_frame_not_made_into_phantoms() {
             let a = faulty.process(&Frame::new(&v)).unwrap().to_vec();
             let dropped = faulty.failed_views().to_vec();
             let b = absent.process(&Frame::new(&without)).unwrap().to_vec();
-            if name == "one nan" {
-                // One NaN pixel among 65,000 sampled may go unseen by the screen; then
-                // the frame is still a typed error or people, never NaN joints.
-                assert!(a
-                    .iter()
-                    .all(|p| p.joints.iter().flatten().all(|v| v.is_finite())));
-                continue;
-            }
             assert_eq!(
                 dropped
                     .iter()
@@ -366,13 +352,18 @@ fn a_failed_view_is_dropped_for_the_frame_not_made_into_phantoms() {
                 assert_eq!(p.joints_raw, q.joints_raw, "frame {i}: camera {k} {name}");
             }
         }
+        let mut v = views(&gen, s);
+        v[k] = MatteView::f32(&nan, w, h, w as usize).unwrap();
+        let e = nans.process(&Frame::new(&v)).unwrap_err();
+        let cam = rig.cameras()[k].name();
+        assert!(
+            matches!(&e, Error::InvalidMatte { camera, problem } if camera == cam && problem.contains("NaN")),
+            "{e}"
+        );
+        assert_eq!(nans.process(&Frame::new(&views(&gen, s))).unwrap().len(), 1);
     }
 }
 
-/// The engine's search near its tracks (the whole volume every 10 frames) finds the
-/// same person as a search of the whole volume every frame, with the same track, joints
-/// within a few millimetres: both centre the box on the refined hull, from slightly
-/// different starting boxes.
 #[test]
 fn search_near_the_tracks_finds_what_the_full_search_finds() {
     const FRAMES: usize = 20;

@@ -256,7 +256,7 @@ fn calibration_files_that_are_not_quite_right() {
     let e = parse("0 1\n");
     assert!(
         e.to_string()
-            .contains("line 1: 0 cameras; expected a whole number from 1 to 1000"),
+            .contains("line 1: 0 cameras; expected a whole number from 1 to 1024"),
         "{e}"
     );
     let e = parse("");

@@ -6,10 +6,24 @@ use crate::CliResult;
 
 pub const EXTENSIONS: [&str; 5] = ["png", "jpg", "jpeg", "pgm", "ppm"];
 
+/// Refuses a file-name pattern that leaves the folder it is applied in (a leading `/` or
+/// a `..` component): `flag` names the option in the message.
+pub fn check_inside(flag: &str, pattern: &str) -> CliResult {
+    if pattern.starts_with('/') || pattern.split(['/', '\\']).any(|c| c == "..") {
+        return Err(format!(
+            "{flag} `{pattern}` leaves the folder it names files in; expected a path inside \
+             it, without a leading `/` or a `..` component"
+        )
+        .into());
+    }
+    Ok(())
+}
+
 /// The file in `dir` for `camera`: its stem is `pattern` with `{camera}` replaced, and
 /// its extension one of png, jpg, jpeg, pgm, ppm. `None` when there is none; an error
 /// when there are several.
 pub fn find(dir: &Path, pattern: &str, camera: &str) -> CliResult<Option<PathBuf>> {
+    check_inside("the file pattern", pattern)?;
     let stem = pattern.replace("{camera}", camera);
     let found: Vec<PathBuf> = EXTENSIONS
         .iter()

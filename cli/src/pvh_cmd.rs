@@ -69,7 +69,8 @@ pub struct PvhArgs {
     /// Fewest cameras that must see a voxel.
     #[arg(long, default_value_t = 2)]
     min_views: usize,
-    /// Output `.npy`; a `.json` and a `.png` are written beside it.
+    /// Output `.npy`; a `.json` and a `.png` are written beside it. Its folder is made if
+    /// missing (not the folders above it).
     #[arg(long)]
     out: PathBuf,
 }
@@ -338,7 +339,11 @@ pub fn run(args: PvhArgs) -> CliResult {
 
 /// Write `out` (.npy), its .json and .png siblings.
 pub fn write_outputs(out: &Path, vol: &Volume, rig: &Rig) -> CliResult {
-    // The folder must exist: a mistyped --out is refused, not made.
+    // Its folder is made if missing, not the folders above it: a mistyped --out is
+    // refused, not made (as `pvhpose::files::create_dir` makes output folders).
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        pvhpose::files::create_dir(dir)?;
+    }
     pvhpose::files::check_output(out)?;
     let mut npy = Vec::new();
     ndarray_npy::WriteNpyExt::write_npy(&vol.data, &mut npy)

@@ -30,13 +30,7 @@ impl Pattern {
             )
             .into());
         }
-        if text.starts_with('/') || text.split('/').any(|c| c == "..") {
-            return Err(format!(
-                "--pattern `{text}` leaves the recording's folder; expected a path inside it, \
-                 without a leading `/` or a `..` component"
-            )
-            .into());
-        }
+        crate::images::check_inside("--pattern", text)?;
         let frame = match text.find("{frame") {
             None => None,
             Some(start) => {

@@ -243,3 +243,100 @@ fn synth_writes_a_data_set_and_a_preview() {
     assert!(String::from_utf8_lossy(&res.stderr).contains("unknown fault profile `mild`"));
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// What `pvhpose pvh` is pointed at is checked (issue 17): an output folder that does not
+/// exist is not made, a pattern may not leave its folder, PGM mattes decode, and a camera
+/// whose file is a folder or a truncated JPEG is an error naming it, not a camera quietly
+/// left out or a half-grey matte used.
+#[test]
+fn pvh_checks_the_files_it_reads_and_writes() {
+    let tmp = std::env::temp_dir().join(format!("pvhpose-cli-files-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let mattes = tmp.join("mattes");
+    std::fs::create_dir_all(&mattes).unwrap();
+    let calib = fixture("panoptic/calibration_150821_dance1_hd.json");
+    let rig = pvhpose::calib::load(&calib, &Default::default()).unwrap();
+    let centre = rig.look_at_point();
+    let mut names = Vec::new();
+    for cam in rig.cameras().iter().take(6) {
+        let small = cam.resized(0.125).unwrap();
+        let Some(c) = small.project(&centre) else {
+            continue;
+        };
+        let img = image::GrayImage::from_fn(small.width(), small.height(), |x, y| {
+            let d = ((x as f64 - c.x).powi(2) + (y as f64 - c.y).powi(2)).sqrt();
+            image::Luma([if d < 12.0 { 255 } else { 0 }])
+        });
+        // Every other one as PGM (advertised, and now decoded).
+        let ext = if names.len() % 2 == 0 { "pgm" } else { "png" };
+        img.save(mattes.join(format!("{}.{ext}", cam.name())))
+            .unwrap();
+        names.push(cam.name().to_string());
+    }
+    let center = format!("{},{},{}", centre.x, centre.y, centre.z);
+    let pvh = |out: &std::path::Path, extra: &[&str]| {
+        let mut args = vec![
+            "pvh",
+            "--calib",
+            calib.to_str().unwrap(),
+            "--mattes",
+            mattes.to_str().unwrap(),
+            "--center",
+            &center,
+            "--edge",
+            "2.0",
+            "--res",
+            "16",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        pvhpose(&args)
+    };
+    let ok = pvh(&tmp.join("pvh.npy"), &[]);
+    let stdout = String::from_utf8_lossy(&ok.stdout);
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(
+        stdout.contains(&format!("from {} cameras", names.len())),
+        "{stdout}"
+    );
+
+    // A missing folder above the output is refused, and not made.
+    let deep = tmp.join("no/such/pvh.npy");
+    let e = pvh(&deep, &[]);
+    let err = String::from_utf8_lossy(&e.stderr);
+    assert!(
+        !e.status.success() && err.contains("makes the output folder, not its parents"),
+        "{err}"
+    );
+    assert!(!tmp.join("no").exists());
+    // A pattern that leaves the folder.
+    let e = pvh(&tmp.join("p.npy"), &["--pattern", "../{camera}"]);
+    let err = String::from_utf8_lossy(&e.stderr);
+    assert!(err.contains("leaves the folder"), "{err}");
+    // A camera's file that is a folder: named, not skipped.
+    let first = &names[0];
+    std::fs::remove_file(mattes.join(format!("{first}.pgm"))).unwrap();
+    std::fs::create_dir(mattes.join(format!("{first}.png"))).unwrap();
+    let e = pvh(&tmp.join("d.npy"), &[]);
+    let err = String::from_utf8_lossy(&e.stderr);
+    assert!(err.contains("a folder; expected a regular file"), "{err}");
+    std::fs::remove_dir(mattes.join(format!("{first}.png"))).unwrap();
+    // A truncated JPEG: refused, naming the file.
+    let img = image::GrayImage::from_pixel(240, 135, image::Luma([200]));
+    let jpg = mattes.join(format!("{first}.jpg"));
+    img.save(&jpg).unwrap();
+    let bytes = std::fs::read(&jpg).unwrap();
+    std::fs::write(&jpg, &bytes[..bytes.len() * 2 / 3]).unwrap();
+    let e = pvh(&tmp.join("j.npy"), &[]);
+    let err = String::from_utf8_lossy(&e.stderr);
+    assert!(
+        err.contains("truncated JPEG") && err.contains(".jpg"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}

@@ -35,7 +35,7 @@ use nalgebra::{Point3, Vector3};
 use crate::backend::{self, BackendOptions, Network};
 use crate::background::{BackgroundOptions, BackgroundSubtractor, CleanPlate, RgbImage};
 use crate::error::{Error, Result};
-use crate::front::{FrontEnd, FrontOptions, ViewScreen};
+use crate::front::{FrontEnd, FrontOptions};
 use crate::grid::Grid;
 use crate::locate::LocateOptions;
 use crate::matte::MatteView;
@@ -258,8 +258,6 @@ pub struct Engine {
     /// Frames since the last search of the whole volume.
     since_full: usize,
     tracker: Tracker,
-    /// Drops the views that failed each frame.
-    screen: ViewScreen,
     clock: StageClock,
     subtractor: BackgroundSubtractor,
     bg_mattes: Vec<Vec<f32>>,
@@ -363,7 +361,6 @@ impl Engine {
             previous: Vec::with_capacity(64),
             since_full: 0,
             tracker: Tracker::new(o.max_people, o.track_radius),
-            screen: ViewScreen::with_capacity(rig.len()),
             clock: StageClock::new(),
             subtractor: BackgroundSubtractor::new(o.background.clone())?,
             bg_mattes,
@@ -381,10 +378,10 @@ impl Engine {
         &self.opts
     }
 
-    /// Which cameras the last frame dropped as failed (lit all over, NaN, dark while the
-    /// others see someone; [`ViewScreen::screen`]), in rig order.
+    /// Which cameras the last frame dropped as failed (lit all over, or dark while the
+    /// others see someone; [`crate::front::ViewScreen::screen`]), in rig order.
     pub fn failed_views(&self) -> &[bool] {
-        self.screen.failed()
+        self.front.failed_views()
     }
 
     /// What the autoencoder says about itself.
@@ -434,9 +431,9 @@ impl Engine {
         self.clock.begin();
         self.count = 0;
         self.front.check_mattes(frame.mattes)?;
-        // A view that failed this frame (lit all over, NaN, dark while the others see
+        // A view that failed this frame (lit all over, or dark while the others see
         // someone) abstains, as an absent one does.
-        let screened = self.screen.screen(frame.mattes);
+        let screened = self.front.screen(frame.mattes);
         let mattes: &[MatteView<'_>] = &screened;
         self.clock.lap(Stage::Pvh);
         if mattes.iter().all(|m| m.is_absent()) {

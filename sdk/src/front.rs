@@ -51,18 +51,16 @@ impl ViewScreen {
     }
 
     /// `mattes` with each view that failed this frame made absent ([`MatteView::absent`]):
-    /// one lit almost all over ([`FAILED_LIT_SHARE`]), one holding NaN, and one with no
-    /// foreground at all while at least half of the other views (and two or more) see
-    /// someone. Borrows `mattes` unchanged when every view is usable.
+    /// one lit almost all over ([`FAILED_LIT_SHARE`]), and one with no foreground at all
+    /// while at least half of the other views (and two or more) see someone. Borrows
+    /// `mattes` unchanged when every view is usable. A matte holding NaN is not a failed
+    /// view but the caller's error, which the hull reports ([`crate::Error::InvalidMatte`]).
     pub fn screen<'m>(&mut self, mattes: &'m [MatteView<'m>]) -> Cow<'m, [MatteView<'m>]> {
         self.share.clear();
         self.share.extend(mattes.iter().map(MatteView::lit_share));
         self.failed.clear();
-        self.failed.extend(
-            self.share
-                .iter()
-                .map(|s| s.is_nan() || *s > FAILED_LIT_SHARE),
-        );
+        self.failed
+            .extend(self.share.iter().map(|s| *s > FAILED_LIT_SHARE));
         let usable = || {
             mattes
                 .iter()
@@ -147,6 +145,7 @@ pub struct FrontEnd {
     pvh: PvhBuilder,
     locator: Locator,
     found: Vec<Subject>,
+    screen: ViewScreen,
 }
 
 impl FrontEnd {
@@ -186,6 +185,7 @@ impl FrontEnd {
             pvh,
             locator,
             found: Vec::with_capacity(64),
+            screen: ViewScreen::with_capacity(rig.len()),
         })
     }
 
@@ -207,6 +207,18 @@ impl FrontEnd {
     /// The PVH builder of the input hulls (and of the search).
     pub fn pvh(&self) -> &PvhBuilder {
         &self.pvh
+    }
+
+    /// `mattes` without the views that failed this frame ([`ViewScreen::screen`]): what
+    /// the engine and the data engine search and build inputs from, so that the network
+    /// reads at inference what it was trained on.
+    pub fn screen<'m>(&mut self, mattes: &'m [MatteView<'m>]) -> Cow<'m, [MatteView<'m>]> {
+        self.screen.screen(mattes)
+    }
+
+    /// Which views the last [`FrontEnd::screen`] dropped, in rig order.
+    pub fn failed_views(&self) -> &[bool] {
+        self.screen.failed()
     }
 
     /// Check mattes against the rig: one per camera, each of its camera's size.

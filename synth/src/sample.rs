@@ -446,6 +446,8 @@ impl Generator {
             .zip(&scratch.mattes)
             .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize))
             .collect::<pvhpose::Result<_>>()?;
+        // Without the views that failed (a camera lit all over...), as the engine does.
+        let views = scratch.front.screen(&views).into_owned();
         let found = scratch.front.find(&views)?;
         let pelvis = Point3::new(world[0][0] as f64, world[0][1] as f64, world[0][2] as f64);
         let nearest = self
