@@ -99,19 +99,6 @@ pub fn held_out_run(
     pvhpose_synth::sample::Generator,
     Vec<pvhpose_synth::sample::Sample>,
 ) {
-    use pvhpose_synth::library::Split;
-    use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
     let rig = pvhpose_synth::rigs::preset("ring8").unwrap();
-    let clips = pvhpose_synth::dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: frames,
-            fps: 30.0,
-        }),
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, seed, cfg).unwrap();
-    let samples = pvhpose_synth::dataset::make_range(&gen, 0..frames as u64, mattes).unwrap();
-    (gen, samples)
+    pvhpose_synth::dataset::held_out_run(&rig, &data("mocap"), seed, frames, mattes).unwrap()
 }

@@ -5,8 +5,6 @@ use std::path::PathBuf;
 
 use clap::Args;
 use pvhpose_cli::clip::{write_for_c, ClipFrame};
-use pvhpose_synth::library::Split;
-use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
 
 use crate::CliResult;
 
@@ -38,17 +36,8 @@ fn run_of(a: &ClipArgs, seed: u64) -> CliResult<(pvhpose::Rig, Vec<ClipFrame>)> 
         return Err(format!("--frames {}: expected 1 to 10000", a.frames).into());
     }
     let rig = pvhpose_synth::rigs::preset(&a.rig)?;
-    let clips = pvhpose_synth::dataset::load_clips(&a.mocap, Split::TestUnseen)?;
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: a.frames,
-            fps: 30.0,
-        }),
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, seed, cfg)?;
-    let samples = pvhpose_synth::dataset::make_range(&gen, 0..a.frames as u64, true)?;
+    let (gen, samples) =
+        pvhpose_synth::dataset::held_out_run(&rig, &a.mocap, seed, a.frames, true)?;
     let frames = samples
         .into_iter()
         .map(|s| ClipFrame {

@@ -16,6 +16,32 @@ fn pvhpose(args: &[&str]) -> std::process::Output {
         .expect("run pvhpose")
 }
 
+/// Mattes of the first `n` cameras of `rig` (those that see its centre) at 1/8 size, a
+/// disc where the centre projects, in `dir` as `<camera>.<ext(k)>`; their names.
+fn disc_mattes(
+    rig: &pvhpose::Rig,
+    n: usize,
+    dir: &std::path::Path,
+    ext: impl Fn(usize) -> &'static str,
+) -> Vec<String> {
+    let centre = rig.look_at_point();
+    let mut names = Vec::new();
+    for cam in rig.cameras().iter().take(n) {
+        let small = cam.resized(0.125).unwrap();
+        let Some(c) = small.project(&centre) else {
+            continue;
+        };
+        let img = image::GrayImage::from_fn(small.width(), small.height(), |x, y| {
+            let d = ((x as f64 - c.x).powi(2) + (y as f64 - c.y).powi(2)).sqrt();
+            image::Luma([if d < 12.0 { 255 } else { 0 }])
+        });
+        img.save(dir.join(format!("{}.{}", cam.name(), ext(names.len()))))
+            .unwrap();
+        names.push(cam.name().to_string());
+    }
+    names
+}
+
 #[test]
 fn calib_check_prints_every_camera() {
     let calib = fixture("panoptic/calibration_150821_dance1_hd.json");
@@ -126,18 +152,7 @@ fn pvh_from_a_folder_of_mattes_and_calib_convert() {
     );
     let rig = pvhpose::calib::load(&rig_json, &Default::default()).unwrap();
     let centre = rig.look_at_point();
-    for cam in rig.cameras().iter().take(8) {
-        let small = cam.resized(0.125).unwrap();
-        let Some(c) = small.project(&centre) else {
-            continue;
-        };
-        let img = image::GrayImage::from_fn(small.width(), small.height(), |x, y| {
-            let d = ((x as f64 - c.x).powi(2) + (y as f64 - c.y).powi(2)).sqrt();
-            image::Luma([if d < 12.0 { 255 } else { 0 }])
-        });
-        img.save(mattes.join(format!("{}.png", cam.name())))
-            .unwrap();
-    }
+    disc_mattes(&rig, 8, &mattes, |_| "png");
     let npy = tmp.join("pvh.npy");
     let res = pvhpose(&[
         "pvh",
@@ -257,22 +272,8 @@ fn pvh_checks_the_files_it_reads_and_writes() {
     let calib = fixture("panoptic/calibration_150821_dance1_hd.json");
     let rig = pvhpose::calib::load(&calib, &Default::default()).unwrap();
     let centre = rig.look_at_point();
-    let mut names = Vec::new();
-    for cam in rig.cameras().iter().take(6) {
-        let small = cam.resized(0.125).unwrap();
-        let Some(c) = small.project(&centre) else {
-            continue;
-        };
-        let img = image::GrayImage::from_fn(small.width(), small.height(), |x, y| {
-            let d = ((x as f64 - c.x).powi(2) + (y as f64 - c.y).powi(2)).sqrt();
-            image::Luma([if d < 12.0 { 255 } else { 0 }])
-        });
-        // Every other one as PGM (advertised, and now decoded).
-        let ext = if names.len() % 2 == 0 { "pgm" } else { "png" };
-        img.save(mattes.join(format!("{}.{ext}", cam.name())))
-            .unwrap();
-        names.push(cam.name().to_string());
-    }
+    // Every other one as PGM (advertised, and now decoded).
+    let names = disc_mattes(&rig, 6, &mattes, |k| if k % 2 == 0 { "pgm" } else { "png" });
     let center = format!("{},{},{}", centre.x, centre.y, centre.z);
     let pvh = |out: &std::path::Path, extra: &[&str]| {
         let mut args = vec![

@@ -172,3 +172,28 @@ fn write_manifest(
         text.as_bytes(),
     )?)
 }
+
+/// A held-out run: `frames` consecutive frames at 30 fps of one test-unseen sequence of
+/// the clips in `mocap`, filmed on `rig` with the default (realistic) faults, seed
+/// `seed`, 32^3 truth; the mattes kept when `mattes`. What the engine's tests, the C ABI
+/// tests and `pvhpose clip` (the soak's clip) run on.
+pub fn held_out_run(
+    rig: &pvhpose::Rig,
+    mocap: &Path,
+    seed: u64,
+    frames: usize,
+    mattes: bool,
+) -> Result<(Generator, Vec<Sample>)> {
+    let clips = load_clips(mocap, Split::TestUnseen)?;
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        sequence: Some(crate::sample::SequenceConfig {
+            len: frames,
+            fps: 30.0,
+        }),
+        ..Default::default()
+    };
+    let gen = Generator::new(rig, clips, Split::TestUnseen, seed, cfg)?;
+    let samples = make_range(&gen, 0..frames as u64, mattes)?;
+    Ok((gen, samples))
+}
