@@ -275,7 +275,7 @@ fn frame(b: &mut Bytes, engine: *mut pvh_engine) {
         });
         bufs.push(buf);
     }
-    if count > 0 && b.u8() % 16 == 0 {
+    if count > 0 && b.u8().is_multiple_of(16) {
         // An unknown pixel format, written as the integer C may put there.
         // SAFETY: `format` is a u32-sized field.
         unsafe { ptr::addr_of_mut!(mattes[0].format).cast::<u32>().write(7) };
