@@ -277,7 +277,11 @@ mod tests {
             assert!(Pattern::new(bad).is_err(), "{bad}");
         }
         // Outside the recording's folder (an outside probe's `../`).
-        for out in ["../{camera}/{frame}", "/etc/{camera}{frame}", "{camera}/../../{frame}"] {
+        for out in [
+            "../{camera}/{frame}",
+            "/etc/{camera}{frame}",
+            "{camera}/../../{frame}",
+        ] {
             let e = Pattern::new(out).unwrap_err().to_string();
             assert!(e.contains("leaves the folder"), "{out}: {e}");
         }
