@@ -6,7 +6,7 @@ The seeds are kept small (a fuzzer mutates every byte of each input each run):
 - calibration: the Panoptic, TotalCapture and pvhpose-JSON files of tests/data (and a
   two-camera pvhpose JSON written here);
 - bvh / deepmimic: tests/data/mocap's files cut to their first frames;
-- image: a Panoptic JPEG, and tiny PNG, PGM and PPM mattes written here;
+- image: a Panoptic JPEG cut to 96x54 (ffmpeg), and tiny PNG, PGM and PPM mattes written here;
 - model: a tiny autoencoder with the shipped x1's metadata, inputs and outputs (25 KB,
   runs on the native executor), and the shipped x1's and LSTM's graphs without weights;
 - capi: a few byte strings (the harness decodes any input as calls).
@@ -59,7 +59,14 @@ def main():
     put("deepmimic", "walk3.txt", json.dumps(walk))
     put("deepmimic", "character.txt", open(os.path.join(mocap, "deepmimic_humanoid3d_character.txt")).read())
     # Images.
-    put("image", "panoptic.jpg", open(os.path.join(DATA, "panoptic/hd_00_00_frame0.jpg"), "rb").read())
+    # A real Panoptic frame, cut to 96x54 by ffmpeg (a full HD frame would make every run
+    # of the fuzzer a 2-megapixel decode).
+    import subprocess, tempfile
+    with tempfile.TemporaryDirectory() as t:
+        small = os.path.join(t, "small.jpg")
+        subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-i", os.path.join(DATA, "panoptic/hd_00_00_frame0.jpg"),
+                        "-vf", "scale=96:54", small], check=True)
+        put("image", "panoptic-96x54.jpg", open(small, "rb").read())
     w, h = 16, 12
     pix = bytes(255 if (x - 8) ** 2 + (y - 6) ** 2 < 16 else 0 for y in range(h) for x in range(w))
     raw = b"".join(b"\x00" + pix[y * w:(y + 1) * w] for y in range(h))

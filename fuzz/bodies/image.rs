@@ -4,6 +4,15 @@ use crate::decode;
 
 /// One input.
 pub fn run(data: &[u8]) {
+    // Large images are the decoders' own loops at length, and seconds a run: the fuzzer
+    // explores headers and small images (the size limits are tests/untrusted.rs's).
+    let dims = image::ImageReader::new(std::io::Cursor::new(data))
+        .with_guessed_format()
+        .ok()
+        .and_then(|r| r.into_dimensions().ok());
+    if dims.is_some_and(|(w, h)| u64::from(w) * u64::from(h) > 1 << 16) {
+        return;
+    }
     let Ok(img) = decode::image(data) else {
         return;
     };
