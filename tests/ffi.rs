@@ -75,6 +75,75 @@ fn compile(compiler: &str, std: &str, src: &str, out: &Path, link: &[String]) {
     assert_stack_not_executable(out);
 }
 
+/// examples/c/pvhpose_soak.c (the README's soak) builds and runs: a short clip with one
+/// person then two, 200 frames of its schedule (normal, then a camera absent), a table of
+/// RSS, statuses and segments, no error. The 100,000-frame runs are the README's.
+fn soak_program_runs(dir: &Path, link: &[String]) {
+    let clip = dir.join("soak-clip");
+    std::fs::create_dir_all(&clip).unwrap();
+    let (gen, one) = pvhpose_tests::held_out_run(21, 3, true);
+    let (_, two) = pvhpose_tests::held_out_run(1021, 3, true);
+    let mut frames: Vec<ClipFrame> = Vec::new();
+    for s in &one {
+        frames.push(ClipFrame {
+            mattes: s.mattes.clone().unwrap(),
+            joints: s.joints_world,
+        });
+    }
+    for (a, b) in one.iter().zip(&two) {
+        let mattes = a
+            .mattes
+            .as_ref()
+            .unwrap()
+            .iter()
+            .zip(b.mattes.as_ref().unwrap())
+            .map(|(m, n)| m.iter().zip(n).map(|(x, y)| x.max(*y)).collect())
+            .collect();
+        frames.push(ClipFrame {
+            mattes,
+            joints: a.joints_world,
+        });
+    }
+    write_for_c(&clip, gen.rig(), &frames, Some(one.len())).unwrap();
+    let exe = dir.join("pvhpose_soak");
+    let mut cmd = Command::new("cc");
+    cmd.args([
+        "-std=c11",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        "-pedantic",
+        "-O1",
+    ])
+    .arg("-I")
+    .arg(root().join("include"))
+    .arg(root().join("examples/c/pvhpose_soak.c"))
+    .arg("-o")
+    .arg(&exe)
+    .args(link);
+    let o = cmd.output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = Command::new(&exe)
+        .arg(&clip)
+        .arg("200")
+        .arg("1")
+        .env("LD_LIBRARY_PATH", lib_dir())
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{out}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(out.contains("| PVH_STATUS_OK | 200 |"), "{out}");
+    assert!(out.contains("| 0: normal | 150 | 1 | 0 | 0 |"), "{out}");
+    assert!(
+        out.contains("| 1: a camera absent | 50 | 1 | 0 | 0 |"),
+        "{out}"
+    );
+}
+
 /// A program linked against libpvhpose (shared or static) has a stack that is not
 /// executable: its `GNU_STACK` program header is `RW`, not `RWE`. One object without
 /// `.note.GNU-stack` in the archive (tract's assembly kernels had none before
@@ -170,6 +239,7 @@ fn c_and_cpp_programs_against_the_shared_and_static_library() {
     }
 
     example_builds_against_the_installed_library(&dir);
+    soak_program_runs(&dir, &shared);
 
     let valgrind = Command::new("valgrind").arg("--version").output().is_ok();
     if !valgrind {

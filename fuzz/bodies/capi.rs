@@ -71,6 +71,11 @@ fn held() -> std::sync::MutexGuard<'static, Option<Held>> {
             assert_eq!(pvh_engine_options_new(&mut opts), pvh_status::PVH_STATUS_OK);
             pvh_engine_options_set_backend(opts, 2); // native
             pvh_engine_options_set_network_threads(opts, 1);
+            // x1 and two people at most: a run of the network is most of a frame's time
+            // (tens of milliseconds, more under the sanitizer); more boxes than two are
+            // then the error path, which is cheap.
+            pvh_engine_options_set_scale(opts, 1);
+            pvh_engine_options_set_max_people(opts, 2);
             pvh_engine_options_set_pvh_threads(opts, 1);
             let s = pvh_engine_new(rig, opts, &mut engine);
             assert_eq!(s, pvh_status::PVH_STATUS_OK, "{}", last_error());
@@ -281,7 +286,7 @@ fn frame(b: &mut Bytes, engine: *mut pvh_engine) {
         unsafe { ptr::addr_of_mut!(mattes[0].format).cast::<u32>().write(7) };
     }
     let box_count = match b.u8() % 4 {
-        0 => (b.u8() % 12) as usize,
+        0 => (b.u8() % 5) as usize,
         _ => 0,
     };
     let boxes: Vec<f64> = (0..3 * box_count).map(|_| b.f64()).collect();
@@ -308,7 +313,7 @@ fn frame(b: &mut Bytes, engine: *mut pvh_engine) {
     };
     status_ok_or_typed(s);
     if s == pvh_status::PVH_STATUS_OK {
-        assert!(people <= 64, "{people}");
+        assert!(people <= 2, "{people}");
         for i in 0..people + 1 {
             let mut p = std::mem::MaybeUninit::<pvh_person>::zeroed();
             // SAFETY: a live engine; out-pointer to a whole pvh_person.
