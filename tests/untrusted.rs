@@ -405,3 +405,18 @@ fn the_fuzzers_tiny_model_loads_and_runs_on_native_and_tract() {
         assert!((a - b).abs() < 1e-4, "{a} vs {b}");
     }
 }
+
+/// Found by the `model` fuzz target: a graph whose `Expand` (folded at load) asks for
+/// 10^17 values. The native executor's plan caps every tensor (2^26 values) and refuses
+/// it; before, the allocation aborted the process.
+#[test]
+fn a_graph_that_folds_to_an_enormous_tensor_is_refused_not_allocated() {
+    let path = data("../../fuzz/corpus/model/regression-expand-huge.onnx");
+    let opts = BackendOptions {
+        kind: BackendKind::Native,
+        threads: 1,
+        ..Default::default()
+    };
+    let e = backend::load(&path, &opts).err().unwrap().to_string();
+    assert!(e.contains("expected at most 67108864 values"), "{e}");
+}

@@ -187,7 +187,7 @@ pub(crate) fn plan(
             inputs.len()
         ));
     }
-    let input = b.buffer(input_shape);
+    let input = b.buffer(input_shape)?;
     b.values.insert(
         inputs[0].name.clone(),
         Known::Buf {
@@ -267,9 +267,9 @@ struct Builder {
 }
 
 impl Builder {
-    fn buffer(&mut self, shape: &[usize]) -> usize {
-        self.buffers.push(shape.iter().product());
-        self.buffers.len() - 1
+    fn buffer(&mut self, shape: &[usize]) -> Result<usize, String> {
+        self.buffers.push(shapes::elements(shape)?);
+        Ok(self.buffers.len() - 1)
     }
 
     fn get(&self, node: &pb::NodeProto, i: usize) -> Result<&Known, String> {
@@ -301,7 +301,7 @@ impl Builder {
 
     /// A new run-time buffer of `shape` as the node's output `i`.
     fn out(&mut self, node: &pb::NodeProto, i: usize, shape: Vec<usize>) -> Result<usize, String> {
-        let buf = self.buffer(&shape);
+        let buf = self.buffer(&shape)?;
         self.set(node, i, Known::Buf { buf, shape })?;
         Ok(buf)
     }
@@ -346,7 +346,7 @@ fn constant(t: &pb::TensorProto) -> Result<Known, String> {
         .iter()
         .map(|&d| usize::try_from(d).map_err(|_| format!("negative dimension {d}")))
         .collect::<Result<_, _>>()?;
-    let n: usize = shape.iter().product();
+    let n: usize = shapes::elements(&shape)?;
     let raw = |size: usize| -> Result<Option<&[u8]>, String> {
         if t.raw_data.is_empty() {
             return Ok(None);

@@ -5,7 +5,7 @@
 use crate::pb;
 
 use super::shapes::{
-    broadcast_dims, broadcast_shape, concat, expand, gather, reshape, squeeze, unsqueeze,
+    broadcast_dims, broadcast_shape, concat, elements, expand, gather, reshape, squeeze, unsqueeze,
 };
 use super::{
     buf_input, constant, f32_const, i64_const, with_shape, Attrs, Binary, Builder, Known, Operand,
@@ -255,6 +255,7 @@ fn gather_node(b: &mut Builder, node: &pb::NodeProto, a: &Attrs) -> NodeResult {
     let mut out: Vec<usize> = shape[..axis].to_vec();
     out.extend_from_slice(&ishape);
     out.extend_from_slice(&shape[axis + 1..]);
+    elements(&out)?;
     let outer: usize = shape[..axis].iter().product();
     let inner: usize = shape[axis + 1..].iter().product();
     match src {

@@ -107,8 +107,27 @@ pub(super) fn concat(parts: &[Known], axis: i64) -> Result<Known, String> {
 }
 
 /// Numpy broadcasting of two shapes.
+/// Most values any tensor of a plan may hold: 2^26 (256 MiB of f32), 32 times the largest
+/// of pvhpose's networks (a 128^3 volume, intermediates of 8 M values). A file that folds
+/// or declares more (an `Expand` to 10^17 values, say) is refused at load instead of
+/// asking the allocator for it.
+pub const MAX_ELEMENTS: usize = 1 << 26;
+
+/// The number of values of `shape`, or why it is too many.
+pub(super) fn elements(shape: &[usize]) -> Result<usize, String> {
+    shape
+        .iter()
+        .try_fold(1usize, |n, &d| n.checked_mul(d))
+        .filter(|&n| n <= MAX_ELEMENTS)
+        .ok_or_else(|| {
+            format!("a tensor of shape {shape:?}; expected at most {MAX_ELEMENTS} values")
+        })
+}
+
 pub(super) fn broadcast_shape(a: &[usize], b: &[i64]) -> Result<Vec<usize>, String> {
-    broadcast_dims(a, &b.iter().map(|&d| d.max(0) as usize).collect::<Vec<_>>())
+    let out = broadcast_dims(a, &b.iter().map(|&d| d.max(0) as usize).collect::<Vec<_>>())?;
+    elements(&out)?;
+    Ok(out)
 }
 
 pub(super) fn broadcast_dims(a: &[usize], b: &[usize]) -> Result<Vec<usize>, String> {
