@@ -289,3 +289,44 @@ fn no_ghost_over_a_held_out_run_with_one_or_two_tolerated_views() {
     assert_eq!(on_ghosts, 0);
     assert!(on_missed <= FRAMES / 100, "missed {on_missed}");
 }
+
+/// A matte no person makes (a fine periodic pattern on every camera, as the C ABI fuzz
+/// target sends) breaks the coarse hull into dozens of pieces that pass the support
+/// check. Only the largest `max_refined` are refined, so such a frame costs a bounded
+/// number of box hulls; without the bound the same frame refines every piece.
+#[test]
+fn a_patterned_matte_refines_at_most_max_refined_pieces() {
+    let rig = rigs::preset("ring8").unwrap();
+    let mattes: Vec<Vec<f32>> = rig
+        .cameras()
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let (w, h) = (c.width() as usize, c.height() as usize);
+            (0..w * h)
+                .map(|i| (((i % w) / 6 * 31 + (i / w) / 6 * 17 + k) % 7) as f32 / 6.0)
+                .collect()
+        })
+        .collect();
+    let v = views(&rig, &mattes);
+    let found = |max_refined: usize| {
+        let opts = FrontOptions {
+            locate: LocateOptions {
+                max_refined,
+                // Every piece counts, however large: the pieces are what is counted.
+                max_volume: 1e3,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let mut front = FrontEnd::new(&rig, opts).unwrap();
+        front.find(&v).unwrap().len()
+    };
+    let all = found(10_000);
+    assert!(
+        all > 4,
+        "the pattern leaves {all} pieces; the test needs more than 4"
+    );
+    assert!(found(4) <= 4);
+    assert!(found(1) <= 1);
+}

@@ -20,6 +20,20 @@ unsafe impl Send for Held {}
 
 static HELD: Mutex<Option<Held>> = Mutex::new(None);
 
+/// The engine's network: the model fuzz target's tiny autoencoder (the shipped x1's
+/// metadata, inputs and outputs; 25 KB). This target fuzzes call sequences, not the
+/// network's numbers (the `model` target and the parity tests do those), and the bundled
+/// x1 under the sanitizer made it a run a second.
+const TINY_X1: &[u8] = include_bytes!("../corpus/model/tiny-x1.onnx");
+
+/// A folder of this process's own holding `pvhpose-x1.onnx` (the tiny model).
+fn tiny_model_dir() -> CString {
+    let dir = std::env::temp_dir().join(format!("pvhpose-fuzz-capi-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    std::fs::write(dir.join("pvhpose-x1.onnx"), TINY_X1).expect("the tiny model written");
+    CString::new(dir.to_string_lossy().into_owned()).expect("no NUL in a temporary path")
+}
+
 fn ring_camera(k: usize, name: &CString) -> pvh_camera_params {
     let a = k as f64 * std::f64::consts::FRAC_PI_2;
     let eye = [4.0 * a.cos(), 4.0 * a.sin(), 1.0];
@@ -71,12 +85,14 @@ fn held() -> std::sync::MutexGuard<'static, Option<Held>> {
             assert_eq!(pvh_engine_options_new(&mut opts), pvh_status::PVH_STATUS_OK);
             pvh_engine_options_set_backend(opts, 2); // native
             pvh_engine_options_set_network_threads(opts, 1);
-            // x1 and two people at most: a run of the network is most of a frame's time
-            // (tens of milliseconds, more under the sanitizer); more boxes than two are
-            // then the error path, which is cheap.
+            // x1 and two people at most: more boxes than two are then the error path.
             pvh_engine_options_set_scale(opts, 1);
             pvh_engine_options_set_max_people(opts, 2);
             pvh_engine_options_set_pvh_threads(opts, 1);
+            // Smoothing off: the folder holds no LSTM.
+            pvh_engine_options_set_smoothing(opts, false);
+            let dir = tiny_model_dir();
+            pvh_engine_options_set_model_dir(opts, dir.as_ptr());
             let s = pvh_engine_new(rig, opts, &mut engine);
             assert_eq!(s, pvh_status::PVH_STATUS_OK, "{}", last_error());
             pvh_engine_options_free(opts);
@@ -337,18 +353,27 @@ fn frame(b: &mut Bytes, engine: *mut pvh_engine) {
     drop(bufs);
 }
 
+/// Most frames one input processes. A frame costs a few box hulls (milliseconds); every
+/// other call, microseconds. The engine lives across inputs, so its frames still form
+/// one long sequence, its tracks carried from one input to the next.
+const FRAMES_PER_INPUT: usize = 1;
+
 /// One input.
 pub fn run(data: &[u8]) {
     let guard = held();
     let Some(h) = guard.as_ref() else { return };
     let mut b = Bytes(data);
-    let mut steps = 0;
+    let (mut steps, mut frames) = (0, 0);
     while !b.done() && steps < 16 {
         steps += 1;
         match b.u8() % 8 {
             0 => rig_from_params(&mut b),
             1 => options(&mut b, h.rig),
-            2..=4 => frame(&mut b, h.engine),
+            2..=4 if frames < FRAMES_PER_INPUT => {
+                frames += 1;
+                frame(&mut b, h.engine)
+            }
+            2..=4 => {}
             5 => {
                 // SAFETY: a live engine.
                 status_ok_or_typed(unsafe { pvh_engine_reset(h.engine) });

@@ -125,9 +125,12 @@ impl Default for EngineOptions {
 impl EngineOptions {
     /// The front half's settings: the PVH, the subject search and the networks' 32^3 box.
     pub fn front(&self) -> FrontOptions {
+        let mut locate = self.locate;
+        // Refine enough pieces for every person the engine may return, two each.
+        locate.max_refined = locate.max_refined.max(2 * self.max_people);
         FrontOptions {
             combine: self.combine,
-            locate: self.locate,
+            locate,
             input_res: INPUT_RES,
             threads: self.threads,
         }

@@ -75,6 +75,12 @@ pub struct LocateOptions {
     /// Voxels a side of the per-person refinement hull (0: no refinement). The
     /// network's own resolution, so the box is centred on what the network will see.
     pub refine_res: usize,
+    /// Most components refined per search, the largest first. Refining one costs a box
+    /// hull (32^3 voxels by default); a speckled or patterned matte can break the coarse
+    /// hull into dozens of pieces that pass the support check (54 in one fuzzed frame),
+    /// which made such a frame tens of times slower than a normal one. A person is among
+    /// the largest pieces; the engine raises this to twice its `max_people`.
+    pub max_refined: usize,
 }
 
 impl Default for LocateOptions {
@@ -88,6 +94,7 @@ impl Default for LocateOptions {
             min_support: 0.75,
             box_edge: 2.2,
             refine_res: 32,
+            max_refined: 8,
         }
     }
 }
@@ -393,6 +400,12 @@ impl Locator {
                 ),
             ));
         }
+        if opts.max_refined == 0 {
+            return Err(Error::arg(
+                "max_refined",
+                "0; expected at least one component refined per search (8 by default)",
+            ));
+        }
         if opts.max_res < 4 || opts.max_res > 512 {
             return Err(Error::arg(
                 "max_res",
@@ -500,6 +513,8 @@ impl Locator {
         let need = self.min_supporting(mattes);
         out.retain(|s| s.support.backs_a_person(min_support, need));
         if self.opts.refine_res > 0 {
+            out.sort_by_key(|s| std::cmp::Reverse(s.voxels));
+            out.truncate(self.opts.max_refined);
             for s in out.iter_mut() {
                 self.refine(mattes, s)?;
             }
