@@ -27,7 +27,11 @@ pub unsafe extern "C" fn pvh_engine_write_mesh(
         let e = unsafe { handle(engine, "engine") }?;
         // SAFETY: the caller's contract above.
         let path = unsafe { str_arg(path, "path") }?;
-        let mesh = person_at(e, index)?.mesh(iso)?;
+        let person = person_at(e, index)?;
+        // A target that cannot be written is refused before the (milliseconds of)
+        // meshing, not after.
+        sdk::files::check_output(path)?;
+        let mesh = person.mesh(iso)?;
         mesh.save_ply(Path::new(path))?;
         Ok(())
     })

@@ -227,6 +227,17 @@ impl Person {
         )
     }
 
+    /// The input PVH as a mesh, as [`Person::mesh`]: what the hull alone gives, beside
+    /// the network's volume (the viewer shows both).
+    pub fn input_mesh(&self, iso: f32) -> Result<crate::mesh::Mesh> {
+        crate::mesh::marching_cubes(
+            &self.input,
+            self.grid.res(),
+            &self.grid.index_to_world_matrix(),
+            iso,
+        )
+    }
+
     /// The volume as a 3-D view `[k][j][i]`.
     pub fn volume_view(&self) -> Result<ndarray::ArrayView3<'_, f32>> {
         let n = self.volume_grid.res();

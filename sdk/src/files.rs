@@ -35,6 +35,9 @@ pub enum Limit {
     Image,
     /// Any other text pvhpose reads (JSON manifests, lists): 64 MiB.
     Text,
+    /// pvhpose's own results read back (a run's `people.jsonl`, PLY meshes): 1 GiB. A
+    /// 10,000-frame run of four people writes about 160 MB of JSON lines.
+    Results,
 }
 
 impl Limit {
@@ -46,6 +49,7 @@ impl Limit {
             Limit::Model => 512 << 20,
             Limit::Image => 256 << 20,
             Limit::Text => 64 << 20,
+            Limit::Results => 1 << 30,
         }
     }
 
@@ -56,6 +60,7 @@ impl Limit {
             Limit::Model => "models",
             Limit::Image => "images",
             Limit::Text => "text files",
+            Limit::Results => "results",
         }
     }
 }
@@ -162,6 +167,13 @@ pub fn read_to_string(path: impl AsRef<Path>, limit: Limit) -> Result<String> {
 /// device, a FIFO), and one whose folder does not exist.
 pub fn check_output(path: impl AsRef<Path>) -> Result<()> {
     let path = path.as_ref();
+    if path.as_os_str().is_empty() || path.file_name().is_none() {
+        return Err(io_error(
+            path,
+            io::ErrorKind::InvalidInput,
+            "names no file; expected a path ending in a file name".into(),
+        ));
+    }
     match std::fs::symlink_metadata(path) {
         Ok(m) if m.file_type().is_file() => {}
         Ok(m) => {

@@ -192,6 +192,96 @@ impl Mesh {
         w.flush()
     }
 
+    /// A mesh from the binary PLY [`Mesh::write_ply`] writes (what `pvhpose run` and the C
+    /// ABI save), for tools that read results back (`pvhpose view`). Other PLY layouts
+    /// are refused with what was expected.
+    pub fn read_ply(path: &Path) -> Result<Mesh> {
+        let bytes = crate::files::read(path, crate::files::Limit::Results)?;
+        Mesh::parse_ply(&bytes).map_err(|e| {
+            Error::io(
+                path,
+                std::io::Error::new(std::io::ErrorKind::InvalidData, e),
+            )
+        })
+    }
+
+    /// [`Mesh::read_ply`] on bytes; the error says what was wrong.
+    pub fn parse_ply(bytes: &[u8]) -> std::result::Result<Mesh, String> {
+        const END: &[u8] = b"end_header\n";
+        let end = bytes
+            .windows(END.len())
+            .take(4096)
+            .position(|w| w == END)
+            .ok_or("no `end_header` line in the first 4 KB; expected a PLY file")?;
+        let header = std::str::from_utf8(&bytes[..end]).map_err(|_| "a header that is not text")?;
+        let mut lines = header.lines().filter(|l| !l.starts_with("comment"));
+        let expect = |got: Option<&str>, want: &str| match got {
+            Some(g) if g.trim() == want => Ok(()),
+            g => Err(format!(
+                "header line `{}`; expected `{want}` (pvhpose's binary PLY)",
+                g.unwrap_or("")
+            )),
+        };
+        expect(lines.next(), "ply")?;
+        expect(lines.next(), "format binary_little_endian 1.0")?;
+        let count = |got: Option<&str>, element: &str| -> std::result::Result<usize, String> {
+            let g = got.unwrap_or("");
+            g.strip_prefix(&format!("element {element} "))
+                .and_then(|n| n.trim().parse().ok())
+                .ok_or(format!("header line `{g}`; expected `element {element} N`"))
+        };
+        let nv = count(lines.next(), "vertex")?;
+        for p in ["x", "y", "z", "nx", "ny", "nz"] {
+            expect(lines.next(), &format!("property float {p}"))?;
+        }
+        let nf = count(lines.next(), "face")?;
+        expect(lines.next(), "property list uchar uint vertex_indices")?;
+        let body = &bytes[end + END.len()..];
+        let need = nv
+            .checked_mul(24)
+            .and_then(|v| nf.checked_mul(13).and_then(|f| v.checked_add(f)))
+            .ok_or("element counts that overflow")?;
+        if body.len() != need {
+            return Err(format!(
+                "{} bytes of data; expected {need} for {nv} vertices and {nf} triangles",
+                body.len()
+            ));
+        }
+        let f32_at =
+            |o: usize| f32::from_le_bytes([body[o], body[o + 1], body[o + 2], body[o + 3]]);
+        let mut m = Mesh {
+            vertices: Vec::with_capacity(nv),
+            normals: Vec::with_capacity(nv),
+            triangles: Vec::with_capacity(nf),
+        };
+        for v in 0..nv {
+            let o = v * 24;
+            m.vertices.push([f32_at(o), f32_at(o + 4), f32_at(o + 8)]);
+            m.normals
+                .push([f32_at(o + 12), f32_at(o + 16), f32_at(o + 20)]);
+        }
+        let base = nv * 24;
+        for t in 0..nf {
+            let o = base + t * 13;
+            if body[o] != 3 {
+                return Err(format!("face {t} has {} vertices; expected 3", body[o]));
+            }
+            let idx = |k: usize| {
+                let i = o + 1 + 4 * k;
+                u32::from_le_bytes([body[i], body[i + 1], body[i + 2], body[i + 3]])
+            };
+            let tri = [idx(0), idx(1), idx(2)];
+            if tri.iter().any(|&i| i as usize >= nv) {
+                return Err(format!("face {t} names a vertex past the {nv} there are"));
+            }
+            m.triangles.push(tri);
+        }
+        if m.vertices.iter().flatten().any(|c| !c.is_finite()) {
+            return Err("a vertex that is not finite".into());
+        }
+        Ok(m)
+    }
+
     /// [`Mesh::write_ply`] to a file, written whole or not at all ([`crate::files::write_with`]:
     /// never through a link, never over a device or a folder).
     pub fn save_ply(&self, path: &Path) -> Result<()> {
@@ -313,6 +403,33 @@ mod tests {
         // The first vertex reads back.
         let x = f32::from_le_bytes(bytes[at..at + 4].try_into().unwrap());
         assert_eq!(x, m.vertices[0][0]);
+        // And the whole mesh reads back exactly.
+        assert_eq!(Mesh::parse_ply(&bytes).unwrap(), m);
+    }
+
+    #[test]
+    fn broken_ply_is_refused_with_what_was_expected() {
+        let res = 8;
+        let m =
+            marching_cubes(&ball(res, [3.5; 3], 2.0), res, &scaled(0.1, [0.0; 3]), 0.5).unwrap();
+        let mut good = Vec::new();
+        m.write_ply(&mut good).unwrap();
+        let e = Mesh::parse_ply(&good[..good.len() - 1]).unwrap_err();
+        assert!(e.contains("bytes of data; expected"), "{e}");
+        let ascii = String::from_utf8_lossy(&good).replace("binary_little_endian", "ascii");
+        let e = Mesh::parse_ply(ascii.as_bytes()).unwrap_err();
+        assert!(
+            e.contains("expected `format binary_little_endian 1.0`"),
+            "{e}"
+        );
+        assert!(Mesh::parse_ply(b"not a mesh")
+            .unwrap_err()
+            .contains("end_header"));
+        // A face naming a vertex that is not there.
+        let mut bad = good.clone();
+        let at = bad.len() - 4;
+        bad[at..].copy_from_slice(&u32::MAX.to_le_bytes());
+        assert!(Mesh::parse_ply(&bad).unwrap_err().contains("past the"));
     }
 
     #[test]
