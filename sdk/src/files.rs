@@ -352,6 +352,14 @@ mod tests {
     }
 
     #[test]
+    fn an_output_path_without_a_file_name_is_refused() {
+        for p in ["", "/", "out/.."] {
+            let e = check_output(p).unwrap_err().to_string();
+            assert!(e.contains("names no file"), "{p}: {e}");
+        }
+    }
+
+    #[test]
     fn a_fifo_is_refused_at_once_not_waited_on() {
         let d = scratch("fifo");
         let f = d.join("calib.json");
