@@ -2,15 +2,17 @@
 # The test suite in one command, as CI runs it (`.ci/run` calls exactly this script):
 #   ./test.sh
 # 1. Installs what the tests need and the machine lacks: rustfmt and clippy (rustup),
-#    valgrind, pkg-config and ffmpeg (apt-get, when run as root), and onnxruntime from PyPI into
-#    .venv (its wheel carries libonnxruntime.so) so that the ort backend is tested too.
+#    valgrind, pkg-config, ffmpeg and chromium (apt-get, when run as root), and
+#    onnxruntime from PyPI into .venv (its wheel carries libonnxruntime.so) so that the
+#    ort backend is tested too.
 # 2. cargo fmt --check.
 # 3. One build of the workspace, every target, in which clippy-driver compiles the
 #    workspace's own crates (its lints are errors, as `cargo clippy -- -D warnings`) and
 #    rustc the dependencies; then every test on that build. The C tests link the
 #    libpvhpose.{so,a} this build makes.
-# PVHPOSE_REQUIRE_ORT=1, PVHPOSE_REQUIRE_VALGRIND=1 and PVHPOSE_REQUIRE_FFMPEG=1 make the
-# ort backend's, the memcheck run's and the video test's absence a failure, not a skip.
+# PVHPOSE_REQUIRE_ORT=1, PVHPOSE_REQUIRE_VALGRIND=1, PVHPOSE_REQUIRE_FFMPEG=1 and
+# PVHPOSE_REQUIRE_CHROMIUM=1 make the ort backend's, the memcheck run's, the video test's
+# and the browser tests' absence a failure, not a skip.
 set -euo pipefail
 cd "$(dirname "$0")"
 export CARGO_TERM_COLOR=${CARGO_TERM_COLOR:-never}
@@ -24,6 +26,8 @@ command -v valgrind >/dev/null || missing+=(valgrind)
 command -v pkg-config >/dev/null || missing+=(pkg-config)
 command -v c++ >/dev/null || missing+=(g++)
 command -v ffmpeg >/dev/null || missing+=(ffmpeg)
+# The viewer's browser tests (cli/tests/view.rs): Debian's Chromium, headless.
+[ -x /usr/bin/chromium ] || missing+=(chromium)
 if [ ${#missing[@]} -gt 0 ]; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
         apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
@@ -36,6 +40,7 @@ if ! ls .venv/lib/python3*/site-packages/onnxruntime/capi/libonnxruntime.so.1* >
 fi
 ORT_DYLIB_PATH=$(echo "$PWD"/.venv/lib/python3*/site-packages/onnxruntime/capi/libonnxruntime.so.1*)
 export ORT_DYLIB_PATH PVHPOSE_REQUIRE_ORT=1 PVHPOSE_REQUIRE_VALGRIND=1 PVHPOSE_REQUIRE_FFMPEG=1
+export PVHPOSE_REQUIRE_CHROMIUM=1
 
 step "cargo fmt --check"
 cargo fmt --all -- --check

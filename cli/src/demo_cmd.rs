@@ -29,6 +29,7 @@ use serde_json::json;
 use crate::pvh_cmd::{fit_rig, ImageFile};
 use crate::render::{self, View};
 use crate::CliResult;
+use pvhpose_cli::scene;
 
 /// Where outputs go when `--out` is not given (made whole, with its parents).
 const DEFAULT_OUT: &str = "out/demo";
@@ -251,6 +252,13 @@ fn synthetic(a: &DemoArgs, options: EngineOptions) -> CliResult {
 
     let mattes_of = |s| views_of(gen.rig(), s);
     let mut frames_json = Vec::new();
+    // The scene for `pvhpose view`: every frame's people and truth, and its mattes.
+    let mut lines = String::new();
+    let matte_pattern = "mattes/{camera}/{frame:06}.png";
+    pvhpose::files::create_dir(a.out.join("mattes"))?;
+    for cam in gen.rig().cameras() {
+        pvhpose::files::create_dir(a.out.join("mattes").join(cam.name()))?;
+    }
     let (mut sum_ms, mut sum_err, mut sum_raw, mut found) = (0.0, 0.0, 0.0, 0usize);
     // The last frame with a person, for the pictures (the LSTM warm by then).
     let mut last: Option<(usize, Person)> = None;
@@ -260,6 +268,27 @@ fn synthetic(a: &DemoArgs, options: EngineOptions) -> CliResult {
         let people = engine.process(&Frame::new(&views))?;
         let ms = t.elapsed().as_secs_f64() * 1e3;
         sum_ms += ms;
+        let matched = people.iter().max_by_key(|p| p.frames_tracked);
+        let line = scene::frame_json(
+            f as u64,
+            &[],
+            people,
+            Some(ms / 1e3),
+            Some(scene::Truth {
+                joints: &s.joints_world,
+                error_mm: matched.map(|p| scene::joint_errors_mm(&p.joints, &s.joints_world)),
+            }),
+        );
+        lines += &(line.to_string() + "\n");
+        for (cam, m) in gen
+            .rig()
+            .cameras()
+            .iter()
+            .zip(s.mattes.as_deref().unwrap_or(&[]))
+        {
+            let name = scene::pattern_name(matte_pattern, cam.name(), f as u64);
+            scene::save_matte_png(&a.out.join(name), m, cam.width(), cam.height())?;
+        }
         // The established track: a passing ghost blob (a segmentation fault seen by
         // few cameras) may be found as well, but it is new.
         let Some(p) = people.iter().max_by_key(|p| p.frames_tracked) else {
@@ -353,6 +382,44 @@ fn synthetic(a: &DemoArgs, options: EngineOptions) -> CliResult {
     let mesh = p.mesh(0.5)?;
     let ply = a.out.join(format!("volume-x{}.ply", a.scale));
     mesh.save_ply(&ply)?;
+    pvhpose::files::write(a.out.join(scene::FRAMES_FILE), lines.as_bytes())?;
+    let mut view = scene::Scene::new(
+        format!(
+            "pvhpose demo: {} ({}), {} rig",
+            clip.action, clip.dataset, a.rig
+        ),
+        "demo",
+        30.0,
+        gen.rig(),
+    );
+    view.images = Some(scene::Images {
+        root: PathBuf::new(),
+        pattern: matte_pattern.into(),
+        kind: "matte".into(),
+        frames: None,
+    });
+    pvhpose::files::create_dir(a.out.join("meshes"))?;
+    for (label, m) in [
+        ("pvh".to_string(), p.input_mesh(0.5)?),
+        (format!("x{}", a.scale), mesh.clone()),
+    ] {
+        let path =
+            PathBuf::from("meshes").join(format!("frame{f:06}_track{}_{label}.ply", p.track_id));
+        m.save_ply(&a.out.join(&path))?;
+        view.meshes.push(scene::MeshFile {
+            frame: f as u64,
+            track: p.track_id,
+            label,
+            path,
+        });
+    }
+    view.save(&a.out)?;
+    let page = crate::view_cmd::write_view(&a.out)?;
+    println!(
+        "wrote {} (the scene in 3D: open it in a browser, or `pvhpose view {} --serve`)",
+        page.display(),
+        a.out.display()
+    );
     println!(
         "wrote {} (frame {f}: four mattes with the estimated skeleton, bright, over the truth, dim; \
          the {INPUT_RES}^3 PVH and the x{} volume from a novel viewpoint)",

@@ -44,6 +44,7 @@ use pvhpose_synth::sample::{Generator, Sample, SampleConfig, SequenceConfig};
 use serde::Serialize;
 
 use crate::metrics::{self, IOU_THRESHOLD, PCK_THRESHOLDS_MM};
+use crate::scene;
 
 /// Errors are messages for the user.
 pub type Result<T> = std::result::Result<T, String>;
@@ -147,6 +148,10 @@ pub struct EvalConfig {
     pub fps: f64,
     /// Threads for the data engine, the PVH and the networks.
     pub threads: usize,
+    /// Where to leave a scene per split for `pvhpose view` (`DIR/<split>/`: the first
+    /// engine's people, the truth, the per-joint error, and the mattes of the first
+    /// frame of each run); None: no scene.
+    pub scene: Option<PathBuf>,
 }
 
 impl EvalConfig {
@@ -165,6 +170,7 @@ impl EvalConfig {
             matte_scale: None,
             fps: 30.0,
             threads: 2,
+            scene: None,
         }
     }
 
@@ -775,6 +781,10 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         }
         let mut not_located = 0;
         let mut render_secs = 0.0;
+        let mut recorder = match &cfg.scene {
+            Some(dir) => Some(SceneRecorder::new(dir, sr.split.name(), gen.rig())?),
+            None => None,
+        };
         const CHUNK: usize = 20;
         for start in (0..cfg.frames).step_by(CHUNK) {
             let end = (start + CHUNK).min(cfg.frames);
@@ -812,9 +822,26 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                 for st in states.iter_mut() {
                     process_frame(st, &ctx, &mut body, with_lstm)?;
                 }
+                if let (Some(rec), Some(st)) = (recorder.as_mut(), states.first()) {
+                    let run_start = ctx.seq_pos.is_none_or(|k| k == 0) && i % CHUNK == 0;
+                    rec.frame(i as u64, s, st, gen.rig(), run_start)?;
+                }
                 done += 1;
                 progress(done, total);
             }
+        }
+        if let Some(rec) = recorder {
+            rec.finish(
+                format!(
+                    "pvhpose eval: {} ({} rig, x{}, {} boxes)",
+                    sr.split.name(),
+                    cfg.rig,
+                    states_scale(&cfg.scales),
+                    cfg.boxes.first().map(|b| b.name()).unwrap_or("locate")
+                ),
+                cfg.fps,
+                gen.rig(),
+            )?;
         }
         infos.push(SplitInfo {
             split: sr.split.name().to_string(),
@@ -837,6 +864,88 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         rows,
         seconds: t_all.elapsed().as_secs_f64(),
     })
+}
+
+fn states_scale(scales: &[usize]) -> usize {
+    scales.first().copied().unwrap_or(1)
+}
+
+/// The scene of one split for `pvhpose view`: the first engine's people each frame.
+struct SceneRecorder {
+    dir: PathBuf,
+    lines: String,
+    matte_frames: Vec<u64>,
+}
+
+const EVAL_MATTES: &str = "mattes/{camera}/{frame:06}.png";
+
+impl SceneRecorder {
+    fn new(dir: &std::path::Path, split: &str, rig: &pvhpose::Rig) -> Result<SceneRecorder> {
+        let dir = dir.join(split);
+        let mk = |d: &std::path::Path| pvhpose::files::create_dir(d).map_err(|e| e.to_string());
+        mk(&dir)?;
+        mk(&dir.join("mattes"))?;
+        for c in rig.cameras() {
+            mk(&dir.join("mattes").join(c.name()))?;
+        }
+        Ok(SceneRecorder {
+            dir,
+            lines: String::new(),
+            matte_frames: Vec::new(),
+        })
+    }
+
+    fn frame(
+        &mut self,
+        f: u64,
+        s: &Sample,
+        st: &RowState,
+        rig: &pvhpose::Rig,
+        with_mattes: bool,
+    ) -> Result<()> {
+        let people = st.engine.people();
+        let pelvis = nalgebra::Point3::new(
+            s.joints_world[0][0] as f64,
+            s.joints_world[0][1] as f64,
+            s.joints_world[0][2] as f64,
+        );
+        let matched = match st.boxes {
+            Boxes::Truth => people.first(),
+            Boxes::Locate => st.engine.person_at(&pelvis),
+        };
+        let line = scene::frame_json(
+            f,
+            &[],
+            people,
+            Some(st.engine.timings().total),
+            Some(scene::Truth {
+                joints: &s.joints_world,
+                error_mm: matched.map(|p| scene::joint_errors_mm(&p.joints, &s.joints_world)),
+            }),
+        );
+        self.lines += &(line.to_string() + "\n");
+        if with_mattes {
+            self.matte_frames.push(f);
+            for (c, m) in rig.cameras().iter().zip(s.mattes.as_deref().unwrap_or(&[])) {
+                let name = scene::pattern_name(EVAL_MATTES, c.name(), f);
+                scene::save_matte_png(&self.dir.join(name), m, c.width(), c.height())?;
+            }
+        }
+        Ok(())
+    }
+
+    fn finish(self, title: String, fps: f64, rig: &pvhpose::Rig) -> Result<()> {
+        pvhpose::files::write(self.dir.join(scene::FRAMES_FILE), self.lines.as_bytes())
+            .map_err(|e| e.to_string())?;
+        let mut view = scene::Scene::new(title, "eval", fps, rig);
+        view.images = Some(scene::Images {
+            root: PathBuf::new(),
+            pattern: EVAL_MATTES.into(),
+            kind: "matte".into(),
+            frames: Some(self.matte_frames),
+        });
+        view.save(&self.dir)
+    }
 }
 
 fn fmt1(v: Option<f64>) -> String {

@@ -105,6 +105,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         matte_scale: a.matte_scale,
         fps: a.fps,
         threads: a.threads,
+        scene: None,
     };
     let join = |v: Vec<String>| v.join("+");
     let out = match &a.out {
@@ -123,6 +124,11 @@ pub fn run(a: EvalArgs) -> CliResult {
         }
     };
     pvhpose::files::create_dir(&out)?;
+    // The scenes for `pvhpose view`, one folder per split.
+    let cfg = EvalConfig {
+        scene: Some(out.clone()),
+        ..cfg
+    };
 
     let total = (cfg.frames * cfg.splits.len()) as u64;
     let bar = ProgressBar::new(total);

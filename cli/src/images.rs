@@ -9,14 +9,7 @@ pub const EXTENSIONS: [&str; 5] = ["png", "jpg", "jpeg", "pgm", "ppm"];
 /// Refuses a file-name pattern that leaves the folder it is applied in (a leading `/` or
 /// a `..` component): `flag` names the option in the message.
 pub fn check_inside(flag: &str, pattern: &str) -> CliResult {
-    if pattern.starts_with('/') || pattern.split(['/', '\\']).any(|c| c == "..") {
-        return Err(format!(
-            "{flag} `{pattern}` leaves the folder it names files in; expected a path inside \
-             it, without a leading `/` or a `..` component"
-        )
-        .into());
-    }
-    Ok(())
+    Ok(pvhpose_cli::paths::check_inside(flag, pattern)?)
 }
 
 /// The file in `dir` for `camera`: its stem is `pattern` with `{camera}` replaced, and

@@ -5,3 +5,5 @@ pub mod clip;
 pub mod decode;
 pub mod eval;
 pub mod metrics;
+pub mod paths;
+pub mod scene;

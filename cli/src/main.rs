@@ -18,6 +18,7 @@ mod render;
 mod run_cmd;
 mod synth_cmd;
 mod video;
+mod view_cmd;
 
 #[derive(Parser)]
 #[command(
@@ -56,6 +57,9 @@ enum Command {
     /// Render a held-out clip (one person, then two) as raw mattes for C programs:
     /// what examples/c/pvhpose_soak.c replays for 100,000 frames with faults.
     Clip(clip_cmd::ClipArgs),
+    /// See what `run`, `demo` or `eval` wrote in 3D: writes DIR/view/index.html (a page
+    /// that opens from the file system, offline), and with --serve serves it locally.
+    View(view_cmd::ViewArgs),
 }
 
 fn main() -> ExitCode {
@@ -69,6 +73,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval_cmd::run(args),
         Command::Bench(args) => bench_cmd::run(args),
         Command::Clip(args) => clip_cmd::run(args),
+        Command::View(args) => view_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

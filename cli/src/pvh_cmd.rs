@@ -184,6 +184,11 @@ pub struct ImageFile {
 }
 
 impl ImageFile {
+    /// The file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
     pub fn new(camera: &Camera, width: u32, height: u32, path: PathBuf) -> ImageFile {
         ImageFile {
             camera: camera.name().to_string(),

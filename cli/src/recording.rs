@@ -82,6 +82,11 @@ impl Pattern {
         self.frame.is_some()
     }
 
+    /// The pattern as given.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
     /// The name for `camera` and `frame`, relative to the recording's folder.
     pub fn name(&self, camera: &str, frame: u64) -> String {
         match &self.frame {

@@ -23,6 +23,7 @@ use crate::pvh_cmd::{fit_rig, parse_combine, ImageFile};
 use crate::recording::{parse_frames, FrameRange, Pattern};
 use crate::video::{self, VideoReader};
 use crate::{images, render, CliResult};
+use pvhpose_cli::scene;
 
 /// Frames taken for a background estimated from the recording.
 const MEDIAN_FRAMES: usize = 15;
@@ -118,6 +119,15 @@ enum Source {
         dir: PathBuf,
         plates: Vec<CleanPlate>,
     },
+}
+
+impl Source {
+    /// The recording's folder.
+    fn dir(&self) -> &Path {
+        match self {
+            Source::Mattes(d) | Source::Images { dir: d, .. } => d,
+        }
+    }
 }
 
 /// One camera's input this frame.
@@ -246,6 +256,18 @@ pub fn run(a: RunArgs) -> CliResult {
         sized.push(ImageFile::new(cam, w, h, path));
     }
     let rig = fit_rig(&full, &sized)?;
+    // Where the viewer finds a frame's inputs: the pattern with the first file's extension.
+    let image_files = (!video)
+        .then(|| sized.first().map(|f| f.path().to_path_buf()))
+        .flatten()
+        .map(|p| {
+            let ext = p.extension().map(|e| e.to_string_lossy().into_owned());
+            let text = pattern.text().to_string();
+            match ext {
+                Some(e) if !text.ends_with(&format!(".{e}")) => format!("{text}.{e}"),
+                _ => text,
+            }
+        });
     let mut videos: Option<Vec<VideoReader>> = if video {
         Some(
             rig.cameras()
@@ -313,6 +335,7 @@ pub fn run(a: RunArgs) -> CliResult {
     let (mut with_people, mut most, mut no_views) = (0usize, 0usize, 0usize);
     let mut processed = 0usize;
     let mut contact: Vec<image::RgbImage> = Vec::new();
+    let mut meshes: Vec<scene::MeshFile> = Vec::new();
     let t_run = Instant::now();
     let result = (|| -> CliResult {
         for &f in &frames {
@@ -375,23 +398,7 @@ pub fn run(a: RunArgs) -> CliResult {
             add(&mut totals.engine, &t);
             with_people += (!people.is_empty()) as usize;
             most = most.max(people.len());
-            let line = serde_json::json!({
-                "frame": f,
-                "absent": absent,
-                "people": people.iter().map(|p| serde_json::json!({
-                    "track": p.track_id,
-                    "frames_tracked": p.frames_tracked,
-                    "joints": p.joints,
-                    "joints_raw": p.joints_raw,
-                    "joints_smoothed": p.joints_smoothed,
-                    "quality": p.quality,
-                    "joint_quality": p.joint_quality,
-                    "box": {
-                        "center_m": [p.grid.center().x, p.grid.center().y, p.grid.center().z],
-                        "edge_m": p.grid.edge(),
-                    },
-                })).collect::<Vec<_>>(),
-            });
+            let line = scene::frame_json(f, &absent, people, Some(t.total), None);
             writeln!(jsonl, "{line}").map_err(|e| format!("{}: {e}", jsonl_path.display()))?;
             for p in people {
                 tracks.entry(p.track_id).or_default().push((f, p.joints));
@@ -400,8 +407,14 @@ pub fn run(a: RunArgs) -> CliResult {
                 let dir = a.out.join("meshes");
                 pvhpose::files::create_dir(&dir)?;
                 for p in people {
-                    p.mesh(0.5)?
-                        .save_ply(&dir.join(format!("frame{f:06}_track{}.ply", p.track_id)))?;
+                    let name = format!("frame{f:06}_track{}.ply", p.track_id);
+                    p.mesh(0.5)?.save_ply(&dir.join(&name))?;
+                    meshes.push(scene::MeshFile {
+                        frame: f,
+                        track: p.track_id,
+                        label: format!("x{}", a.scale),
+                        path: PathBuf::from("meshes").join(name),
+                    });
                 }
             }
             if !a.overlay.is_empty() && f % a.overlay_every.max(1) == 0 {
@@ -445,6 +458,24 @@ pub fn run(a: RunArgs) -> CliResult {
             "pvh": e.pvh, "locate": e.locate, "network": e.network, "lstm": e.lstm,
         },
     });
+    let mut view = scene::Scene::new(
+        format!("pvhpose run: {}", source.dir().display()),
+        "run",
+        a.fps,
+        &rig,
+    );
+    view.meshes = meshes;
+    view.images = image_files.map(|pattern| scene::Images {
+        root: std::path::absolute(source.dir()).unwrap_or_else(|_| source.dir().to_path_buf()),
+        pattern,
+        kind: match source {
+            Source::Mattes(_) => "matte".into(),
+            Source::Images { .. } => "image".into(),
+        },
+        frames: None,
+    });
+    view.save(&a.out)?;
+    written.push(a.out.join(scene::SCENE_FILE).display().to_string());
     let spath = a.out.join("summary.json");
     pvhpose::files::write(
         &spath,

@@ -209,6 +209,34 @@ fn a_recording_of_mattes_with_faulty_files() {
     );
     assert!(out.join("contact.png").is_file());
     assert!(!out.join("people.jsonl.part").exists());
+    // The scene for `pvhpose view`: the rig, the inputs' pattern, the meshes; the page.
+    let scene: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("scene.json")).unwrap()).unwrap();
+    assert_eq!(scene["source"], "run");
+    assert_eq!(scene["cameras"].as_array().unwrap().len(), 8);
+    assert_eq!(scene["cameras"][0]["name"], names[0]);
+    assert_eq!(scene["images"]["pattern"], "{camera}/{frame:06}.png");
+    assert_eq!(
+        std::path::Path::new(scene["images"]["root"].as_str().unwrap()),
+        std::path::absolute(&m).unwrap()
+    );
+    assert_eq!(scene["meshes"].as_array().unwrap().len(), 2);
+    assert!(lines
+        .iter()
+        .all(|l| l["seconds"].as_f64().is_some_and(|s| s > 0.0)));
+    let res = pvhpose(&["view", out.to_str().unwrap()]);
+    assert!(
+        res.status.success(),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    for f in ["index.html", "data.js", "pvhpose-viewer.js"] {
+        assert!(out.join("view").join(f).is_file(), "{f}");
+    }
+    assert_eq!(
+        std::fs::read_dir(out.join("view/meshes")).unwrap().count(),
+        2
+    );
 
     // --frames picks a part; the person is the same.
     let part = dir.join("part");
