@@ -477,6 +477,20 @@ struct RowState {
     scratch: resample::Scratch,
 }
 
+/// The person of `engine`'s last frame scored against `s`'s truth: the one at the truth's
+/// box (the first) or, with the engine's own search, the one nearest its pelvis.
+fn truth_person<'a>(engine: &'a Engine, boxes: Boxes, s: &Sample) -> Option<&'a pvhpose::Person> {
+    let pelvis = nalgebra::Point3::new(
+        s.joints_world[0][0] as f64,
+        s.joints_world[0][1] as f64,
+        s.joints_world[0][2] as f64,
+    );
+    match boxes {
+        Boxes::Truth => engine.people().first(),
+        Boxes::Locate => engine.person_at(&pelvis),
+    }
+}
+
 fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
@@ -617,15 +631,7 @@ fn process_frame(
     row.engine.process(&frame).map_err(|e| e.to_string())?;
     row.secs += t0.elapsed().as_secs_f64();
     let people = row.engine.people();
-    let pelvis = nalgebra::Point3::new(
-        s.joints_world[0][0] as f64,
-        s.joints_world[0][1] as f64,
-        s.joints_world[0][2] as f64,
-    );
-    let person = match row.boxes {
-        Boxes::Truth => people.first(),
-        Boxes::Locate => row.engine.person_at(&pelvis),
-    };
+    let person = truth_person(&row.engine, row.boxes, s);
     let Some(person) = person else {
         row.missed += 1;
         row.extra += people.len();
@@ -904,15 +910,7 @@ impl SceneRecorder {
         with_mattes: bool,
     ) -> Result<()> {
         let people = st.engine.people();
-        let pelvis = nalgebra::Point3::new(
-            s.joints_world[0][0] as f64,
-            s.joints_world[0][1] as f64,
-            s.joints_world[0][2] as f64,
-        );
-        let matched = match st.boxes {
-            Boxes::Truth => people.first(),
-            Boxes::Locate => st.engine.person_at(&pelvis),
-        };
+        let matched = truth_person(&st.engine, st.boxes, s);
         let line = scene::frame_json(
             f,
             &[],

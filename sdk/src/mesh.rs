@@ -215,15 +215,15 @@ impl Mesh {
             .ok_or("no `end_header` line in the first 4 KB; expected a PLY file")?;
         let header = std::str::from_utf8(&bytes[..end]).map_err(|_| "a header that is not text")?;
         let mut lines = header.lines().filter(|l| !l.starts_with("comment"));
-        let expect = |got: Option<&str>, want: &str| match got {
+        let want_line = |got: Option<&str>, want: &str| match got {
             Some(g) if g.trim() == want => Ok(()),
             g => Err(format!(
                 "header line `{}`; expected `{want}` (pvhpose's binary PLY)",
                 g.unwrap_or("")
             )),
         };
-        expect(lines.next(), "ply")?;
-        expect(lines.next(), "format binary_little_endian 1.0")?;
+        want_line(lines.next(), "ply")?;
+        want_line(lines.next(), "format binary_little_endian 1.0")?;
         let count = |got: Option<&str>, element: &str| -> std::result::Result<usize, String> {
             let g = got.unwrap_or("");
             g.strip_prefix(&format!("element {element} "))
@@ -232,10 +232,10 @@ impl Mesh {
         };
         let nv = count(lines.next(), "vertex")?;
         for p in ["x", "y", "z", "nx", "ny", "nz"] {
-            expect(lines.next(), &format!("property float {p}"))?;
+            want_line(lines.next(), &format!("property float {p}"))?;
         }
         let nf = count(lines.next(), "face")?;
-        expect(lines.next(), "property list uchar uint vertex_indices")?;
+        want_line(lines.next(), "property list uchar uint vertex_indices")?;
         let body = &bytes[end + END.len()..];
         let need = nv
             .checked_mul(24)
