@@ -8,7 +8,7 @@ use nalgebra::{Rotation3, Unit, Vector3};
 use pvhpose::skeleton::{Joint, Pose, NUM_JOINTS};
 use pvhpose_cli::eval::{self, Boxes, EvalConfig, Row, SplitRun};
 use pvhpose_cli::metrics;
-use pvhpose_synth::library::Split;
+use pvhpose_synth::library::{Sources, Split};
 use pvhpose_tests::data;
 use serde_json::Value;
 
@@ -250,7 +250,7 @@ fn agrees_with_evaluate_py_on_the_same_held_out_frames() {
     let py: Value = serde_json::from_str(&text).expect("JSON");
     let py_rows = py["rows"].as_array().expect("rows");
     let cfg = EvalConfig {
-        mocap: data("mocap"),
+        sources: Sources::one(&data("mocap")),
         splits: vec![SplitRun {
             split: Split::TestUnseen,
             seed: 4,
@@ -312,6 +312,28 @@ fn agrees_with_evaluate_py_on_the_same_held_out_frames() {
                 assert!(row.volume_iou_net > 0.5 && row.volume_iou_net <= 1.0);
             }
         }
+        // At x1 the native PVH is the engine's own input PVH, which is what "tricubic"
+        // means at x1: built twice, by the engine and by the evaluation, they agree.
+        if row.scale == 1 {
+            assert!(
+                row.native_mse_tricubic_e3 < 1e-9,
+                "{}",
+                row.native_mse_tricubic_e3
+            );
+            assert!((row.volume_mse_native_e3 - row.volume_mse_tricubic_e3).abs() < 1e-9);
+            assert!((row.native_iou_tricubic - 1.0).abs() < 1e-12);
+        } else {
+            // At x2 the hull built at 64^3 is closer to the body than the up-sampled 32^3.
+            assert!(
+                row.volume_iou_native > row.volume_iou_tricubic,
+                "native {} tricubic {}",
+                row.volume_iou_native,
+                row.volume_iou_tricubic
+            );
+        }
+        assert!((0.0..=1.0).contains(&row.lr_swapped_share));
+        assert!(row.mpjpe_best_labelling_mm <= row.mpjpe_mm + 1e-9);
+        assert!((0.0..=1.0).contains(&row.share_over_200mm));
     }
     let md = eval::markdown(&report);
     assert!(
@@ -323,7 +345,7 @@ fn agrees_with_evaluate_py_on_the_same_held_out_frames() {
 #[test]
 fn bad_configuration_is_an_error_naming_what_was_expected() {
     let base = EvalConfig {
-        mocap: data("mocap"),
+        sources: Sources::one(&data("mocap")),
         models: models(),
         frames: 2,
         ..EvalConfig::model_card(Split::TestUnseen, 1)
@@ -340,7 +362,7 @@ fn bad_configuration_is_an_error_naming_what_was_expected() {
     });
     assert!(e.contains("expected at least 1"), "{e}");
     let e = err(EvalConfig {
-        mocap: data("no-such-folder"),
+        sources: Sources::one(&data("no-such-folder")),
         ..base.clone()
     });
     assert!(e.contains("--mocap"), "{e}");

@@ -38,9 +38,10 @@ use pvhpose::{BackendOptions, MatteView};
 use pvhpose_synth::body::{BodyModel, PosedBody};
 use pvhpose_synth::dataset;
 use pvhpose_synth::faults::FaultProfile;
-use pvhpose_synth::library::Split;
+use pvhpose_synth::library::{Sources, Split};
 use pvhpose_synth::rigs;
-use pvhpose_synth::sample::{Generator, Sample, SampleConfig, SequenceConfig};
+use pvhpose_synth::sample::{Generator, Sample, SampleConfig, SceneChoice, SequenceConfig};
+use pvhpose_synth::subject::Bodies;
 use serde::Serialize;
 
 use crate::metrics::{self, IOU_THRESHOLD, PCK_THRESHOLDS_MM};
@@ -81,10 +82,11 @@ impl std::str::FromStr for Boxes {
 }
 
 /// The seed of the model card's held-out set of `split` (onnx/README.md,
-/// `out/gen.sh`): test-unseen 4, test-seen 3, validation 2; train 21 (the first
-/// training set).
+/// `out/gen.sh`): test-unseen 4, test-seen 3, validation 2, test-hard 5; train 21 (the
+/// first training set).
 pub fn default_seed(split: Split) -> u64 {
     match split {
+        Split::TestHard => 5,
         Split::TestUnseen => 4,
         Split::TestSeen => 3,
         Split::Validation => 2,
@@ -96,7 +98,7 @@ pub fn default_seed(split: Split) -> u64 {
 /// (so that the LSTM is measured), independent frames otherwise.
 pub fn default_sequence(split: Split) -> Option<usize> {
     match split {
-        Split::TestUnseen | Split::TestSeen => Some(20),
+        Split::TestUnseen | Split::TestSeen | Split::TestHard => Some(20),
         Split::Validation | Split::Train => None,
     }
 }
@@ -126,8 +128,12 @@ impl SplitRun {
 /// What to evaluate.
 #[derive(Clone, Debug)]
 pub struct EvalConfig {
-    /// Motion-capture folder (the layout of shared/data/mocap).
-    pub mocap: PathBuf,
+    /// Where the motion comes from: folders and the user's split rules.
+    pub sources: Sources,
+    /// Which bodies (None: each split's own).
+    pub bodies: Option<Bodies>,
+    /// Props, absent cameras, augmented poses, as given (the rest: each split's own).
+    pub staging: SceneChoice,
     /// Rig preset.
     pub rig: String,
     /// Splits, each with its seed and sequence length.
@@ -159,7 +165,15 @@ impl EvalConfig {
     /// faults, models in `onnx/`, the real pipeline).
     pub fn model_card(split: Split, scale: usize) -> EvalConfig {
         EvalConfig {
-            mocap: PathBuf::from("../shared/data/mocap"),
+            sources: Sources {
+                roots: vec![
+                    PathBuf::from("../shared/data/mocap"),
+                    PathBuf::from("../shared/data/mocap-extra"),
+                ],
+                rules: Default::default(),
+            },
+            bodies: None,
+            staging: SceneChoice::default(),
             rig: "ring8".into(),
             splits: vec![SplitRun::model_card(split)],
             frames: 2000,
@@ -180,7 +194,8 @@ impl EvalConfig {
         }
         if self.splits.is_empty() {
             return Err(
-                "no split; expected at least one of train, validation, test-seen, test-unseen"
+                "no split; expected at least one of train, validation, test-seen, test-unseen, \
+                 test-hard"
                     .into(),
             );
         }
@@ -204,12 +219,12 @@ impl EvalConfig {
                 ));
             }
         }
-        if !self.mocap.is_dir() {
+        if let Some(r) = self.sources.roots.iter().find(|r| !r.is_dir()) {
             return Err(format!(
                 "no motion-capture folder at {}; give --mocap DIR (the full library is \
-                 shared/data/mocap; the repository bundles a few test-unseen and train clips \
-                 in tests/data/mocap)",
-                self.mocap.display()
+                 shared/data/mocap and mocap-extra; the repository bundles a few clips in \
+                 tests/data/mocap and tests/data/mocap-extra)",
+                r.display()
             ));
         }
         for scale in &self.scales {
@@ -312,6 +327,32 @@ pub struct Row {
     pub volume_iou_net: f64,
     /// Of the tricubic up-sampled input.
     pub volume_iou_tricubic: f64,
+    /// Volume MSE x 1e3 against the body of the native PVH: the hull built from the
+    /// same mattes at the output resolution on the same box.
+    pub volume_mse_native_e3: f64,
+    /// Its IoU at 0.5 against the body.
+    pub volume_iou_native: f64,
+    /// Against the native PVH (the paper's Table 4 metric): MSE x 1e3 of the network.
+    pub native_mse_net_e3: f64,
+    /// Of the tricubic up-sampled input, against the native PVH.
+    pub native_mse_tricubic_e3: f64,
+    /// Tricubic over network, against the native PVH (the paper: 26.7 at x2).
+    pub native_mse_ratio: f64,
+    /// IoU at 0.5 of the network against the native PVH.
+    pub native_iou_net: f64,
+    /// Of the tricubic up-sampled input, against the native PVH.
+    pub native_iou_tricubic: f64,
+    /// Share of found frames whose raw pose is closer to the truth with left and right
+    /// swapped (the person read facing the other way, or the limbs' labels crossed).
+    pub lr_swapped_share: f64,
+    /// MPJPE (26 joints, raw) if every frame took the better of its labelling and the
+    /// swapped one, mm.
+    pub mpjpe_best_labelling_mm: f64,
+    /// Share of found frames whose raw error exceeds 200 mm.
+    pub share_over_200mm: f64,
+    /// With the LSTM.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub share_over_200mm_lstm: Option<f64>,
     /// Per action.
     pub per_action: BTreeMap<String, ActionRow>,
     /// MPJPE (26 joints) per frame, mm, 2 decimals; null where missed.
@@ -471,9 +512,18 @@ struct RowState {
     mse_tri: f64,
     iou_net: f64,
     iou_tri: f64,
+    mse_native: f64,
+    iou_native: f64,
+    native_mse_net: f64,
+    native_mse_tri: f64,
+    native_iou_net: f64,
+    native_iou_tri: f64,
+    lr_swapped: usize,
+    best_labelling: f64,
     secs: f64,
     truth: Vec<f32>,
     tri: Vec<f32>,
+    native: Vec<f32>,
     scratch: resample::Scratch,
 }
 
@@ -493,6 +543,21 @@ fn truth_person<'a>(engine: &'a Engine, boxes: Boxes, s: &Sample) -> Option<&'a 
 
 fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
+}
+
+/// Share of the found frames (not None) whose error exceeds `mm`.
+fn over(per_frame: &[Option<f64>], mm: f64) -> f64 {
+    let found: Vec<f64> = per_frame.iter().flatten().copied().collect();
+    found.iter().filter(|e| **e > mm).count() as f64 / found.len().max(1) as f64
+}
+
+/// `pose` with the joints' left and right labels exchanged (no geometric change).
+fn swap_labels(pose: &Pose) -> Pose {
+    let mut out = *pose;
+    for (j, o) in out.iter_mut().enumerate() {
+        *o = pose[pvhpose::skeleton::MIRROR[j]];
+    }
+    out
 }
 
 impl RowState {
@@ -543,6 +608,17 @@ impl RowState {
             volume_mse_ratio: nan_if_empty(mse_tri / mse_net),
             volume_iou_net: nan_if_empty(self.iou_net / vn),
             volume_iou_tricubic: nan_if_empty(self.iou_tri / vn),
+            volume_mse_native_e3: nan_if_empty(self.mse_native / vn * 1e3),
+            volume_iou_native: nan_if_empty(self.iou_native / vn),
+            native_mse_net_e3: nan_if_empty(self.native_mse_net / vn * 1e3),
+            native_mse_tricubic_e3: nan_if_empty(self.native_mse_tri / vn * 1e3),
+            native_mse_ratio: nan_if_empty(self.native_mse_tri / self.native_mse_net),
+            native_iou_net: nan_if_empty(self.native_iou_net / vn),
+            native_iou_tricubic: nan_if_empty(self.native_iou_tri / vn),
+            lr_swapped_share: self.lr_swapped as f64 / self.raw.n.max(1) as f64,
+            mpjpe_best_labelling_mm: self.best_labelling / self.raw.n.max(1) as f64 * 1000.0,
+            share_over_200mm: over(&self.per_frame, 200.0),
+            share_over_200mm_lstm: lstm(over(&self.per_frame_lstm, 200.0)),
             per_action: self
                 .actions
                 .iter()
@@ -577,6 +653,10 @@ impl RowState {
 struct FrameCtx<'a> {
     sample: &'a Sample,
     views: &'a [MatteView<'a>],
+    /// The SDK's front half on the rendered rig, for the native PVH.
+    front: &'a pvhpose::front::FrontEnd,
+    /// `views` without the ones that failed this frame, as the engine builds from.
+    screened: &'a [MatteView<'a>],
     action: &'a str,
     seq_pos: Option<usize>,
 }
@@ -650,6 +730,9 @@ fn process_frame(
         .push(Some((person.quality as f64 * 1e4).round() / 1e4));
     let raw = PoseFrame::of(&person.joints_raw, &s.joints_world);
     row.raw.add(&raw);
+    let swapped = metrics::mpjpe(&swap_labels(&person.joints_raw), &s.joints_world);
+    row.lr_swapped += usize::from(swapped < raw.mpjpe);
+    row.best_labelling += swapped.min(raw.mpjpe);
     row.per_frame.push(Some(round2(raw.mpjpe * 1000.0)));
     let act = row.actions.entry(ctx.action.to_string()).or_default();
     act.raw.add(&raw);
@@ -687,6 +770,17 @@ fn process_frame(
     row.mse_tri += metrics::mse(&row.tri, &row.truth);
     row.iou_net += metrics::iou(net, &row.truth, IOU_THRESHOLD);
     row.iou_tri += metrics::iou(&row.tri, &row.truth, IOU_THRESHOLD);
+    // The native PVH: the hull of the same mattes at the output resolution.
+    row.native.resize(vg.len(), 0.0);
+    ctx.front
+        .build_input(&vg, ctx.screened, &mut row.native)
+        .map_err(|e| e.to_string())?;
+    row.mse_native += metrics::mse(&row.native, &row.truth);
+    row.iou_native += metrics::iou(&row.native, &row.truth, IOU_THRESHOLD);
+    row.native_mse_net += metrics::mse(net, &row.native);
+    row.native_mse_tri += metrics::mse(&row.tri, &row.native);
+    row.native_iou_net += metrics::iou(net, &row.native, IOU_THRESHOLD);
+    row.native_iou_tri += metrics::iou(&row.tri, &row.native, IOU_THRESHOLD);
     Ok(())
 }
 
@@ -711,7 +805,8 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
     let mut rows = Vec::new();
     let mut infos = Vec::new();
     for sr in &cfg.splits {
-        let clips = dataset::load_clips(&cfg.mocap, sr.split).map_err(|e| e.to_string())?;
+        let loaded = dataset::load_sources(&cfg.sources, sr.split).map_err(|e| e.to_string())?;
+        let clips = loaded.clips;
         let config = SampleConfig {
             matte_scale: cfg
                 .matte_scale
@@ -721,13 +816,16 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
             truth_res: vec![32],
             faults,
             sequence: sr.sequence.map(|len| SequenceConfig { len, fps: cfg.fps }),
+            bodies: cfg.bodies,
+            scene: cfg.staging.for_split(sr.split),
             ..Default::default()
         };
         let edge = config.edge;
+        let combine = config.combine;
         let gen = Generator::new(&rig, clips, sr.split, sr.seed, config).map_err(|e| {
             format!(
                 "{e} (mocap {}: does it hold {} clips?)",
-                cfg.mocap.display(),
+                roots(&cfg.sources),
                 sr.split.name()
             )
         })?;
@@ -778,12 +876,33 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                     mse_tri: 0.0,
                     iou_net: 0.0,
                     iou_tri: 0.0,
+                    mse_native: 0.0,
+                    iou_native: 0.0,
+                    native_mse_net: 0.0,
+                    native_mse_tri: 0.0,
+                    native_iou_net: 0.0,
+                    native_iou_tri: 0.0,
+                    lr_swapped: 0,
+                    best_labelling: 0.0,
                     secs: 0.0,
                     truth: Vec::new(),
                     tri: Vec::new(),
+                    native: Vec::new(),
                     scratch: resample::Scratch::new(),
                 });
             }
+        }
+        let mut front = pvhpose::front::FrontEnd::new(
+            gen.rig(),
+            pvhpose::front::FrontOptions {
+                combine,
+                threads: cfg.threads,
+                ..Default::default()
+            },
+        )
+        .map_err(|e| e.to_string())?;
+        for w in &loaded.warnings {
+            eprintln!("warning: {w}");
         }
         let mut not_located = 0;
         let mut render_secs = 0.0;
@@ -807,16 +926,26 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                     .cameras()
                     .iter()
                     .zip(mattes)
-                    .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize))
+                    .zip(&s.absent)
+                    .map(|((c, m), gone)| {
+                        if *gone {
+                            Ok(MatteView::absent())
+                        } else {
+                            MatteView::f32(m, c.width(), c.height(), c.width() as usize)
+                        }
+                    })
                     .collect::<pvhpose::Result<Vec<_>>>()
                     .map_err(|e| e.to_string())?;
                 let action = actions
                     .get(s.clip as usize)
                     .map(String::as_str)
                     .unwrap_or("?");
+                let screened = front.screen(&views).into_owned();
                 let ctx = FrameCtx {
                     sample: s,
                     views: &views,
+                    front: &front,
+                    screened: &screened,
                     action,
                     seq_pos: sr.sequence.map(|l| i % l),
                 };
@@ -862,7 +991,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
     Ok(Report {
         tool: format!("pvhpose eval {}", env!("CARGO_PKG_VERSION")),
         rig: cfg.rig.clone(),
-        mocap: cfg.mocap.display().to_string(),
+        mocap: roots(&cfg.sources),
         models: cfg.models.display().to_string(),
         faults: cfg.faults.clone(),
         frames: cfg.frames,
@@ -870,6 +999,15 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         rows,
         seconds: t_all.elapsed().as_secs_f64(),
     })
+}
+
+/// The motion folders, for messages and the report.
+fn roots(s: &Sources) -> String {
+    s.roots
+        .iter()
+        .map(|r| r.display().to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn states_scale(scales: &[usize]) -> usize {
@@ -1049,6 +1187,37 @@ pub fn markdown(r: &Report) -> String {
             },
             fmt3(x.volume_iou_net),
             fmt3(x.volume_iou_tricubic),
+        );
+    }
+    o += "\nVolumes against the body and against the native PVH (the hull of the same mattes \
+          built at the output resolution on the same box: the paper's Table 4 reference), MSE x \
+          1e-3 and IoU; and left/right: the share of found frames closer to the truth with the \
+          left and right labels swapped, the MPJPE if every frame took the better labelling, \
+          and the share of frames above 200 mm (raw, + LSTM):\n\n| model | split | boxes | \
+          native vs body MSE | IoU | net vs native MSE | tricubic vs native | ratio | IoU net | \
+          tricubic | L/R swapped | best-labelling MPJPE | > 200 mm | + LSTM |\n\
+          |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for x in &r.rows {
+        o += &format!(
+            "| x{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            x.scale,
+            x.data,
+            x.boxes.name(),
+            fmt3(x.volume_mse_native_e3),
+            fmt3(x.volume_iou_native),
+            fmt3(x.native_mse_net_e3),
+            fmt3(x.native_mse_tricubic_e3),
+            if x.native_mse_ratio.is_finite() {
+                format!("{:.2}x", x.native_mse_ratio)
+            } else {
+                "-".into()
+            },
+            fmt3(x.native_iou_net),
+            fmt3(x.native_iou_tricubic),
+            pct(Some(x.lr_swapped_share)),
+            fmt1(Some(x.mpjpe_best_labelling_mm)),
+            pct(Some(x.share_over_200mm)),
+            pct(x.share_over_200mm_lstm),
         );
     }
     for s in &r.splits {

@@ -9,11 +9,12 @@ use indicatif::{ProgressBar, ProgressStyle};
 use pvhpose_cli::eval::{self, Boxes, EvalConfig, SplitRun};
 use pvhpose_synth::library::Split;
 
+use crate::motion_args::MotionArgs;
 use crate::{plot, CliResult};
 
 #[derive(Args)]
 pub struct EvalArgs {
-    /// Splits, comma-separated: train, validation, test-seen, test-unseen.
+    /// Splits, comma-separated: train, validation, test-seen, test-unseen, test-hard.
     #[arg(long, default_value = "test-unseen", value_delimiter = ',')]
     split: Vec<Split>,
     /// Rig preset: ring8, h36m4, arc6 or panoptic.
@@ -32,7 +33,7 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = 2000)]
     frames: usize,
     /// Seed of the data engine, for every split given (default: the model card's set of
-    /// each split: test-unseen 4, test-seen 3, validation 2, train 21).
+    /// each split: test-unseen 4, test-seen 3, validation 2, test-hard 5, train 21).
     #[arg(long)]
     seed: Option<u64>,
     /// Runs of this many consecutive frames, each a new track (default: 20 for the test
@@ -42,10 +43,8 @@ pub struct EvalArgs {
     /// Frame rate of the runs.
     #[arg(long, default_value_t = 30.0)]
     fps: f64,
-    /// Motion-capture folder (the layout of shared/data/mocap; tests/data/mocap holds
-    /// only test-unseen and train clips).
-    #[arg(long, default_value = "../shared/data/mocap")]
-    mocap: PathBuf,
+    #[command(flatten)]
+    motion: MotionArgs,
     /// Folder of pvhpose-x{1,2,4}.onnx and pvhpose-lstm.onnx.
     #[arg(long, default_value = "onnx")]
     models: PathBuf,
@@ -82,7 +81,9 @@ pub fn run(a: EvalArgs) -> CliResult {
     let mut boxes = a.boxes.clone();
     boxes.dedup();
     let cfg = EvalConfig {
-        mocap: a.mocap.clone(),
+        sources: a.motion.sources()?,
+        bodies: a.motion.bodies,
+        staging: a.motion.staging(),
         rig: a.rig.clone(),
         splits: splits
             .iter()

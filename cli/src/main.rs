@@ -11,6 +11,7 @@ mod clip_cmd;
 mod demo_cmd;
 mod eval_cmd;
 mod images;
+mod motion_args;
 mod plot;
 mod pvh_cmd;
 mod recording;

@@ -13,6 +13,7 @@ use pvhpose_synth::library::Split;
 use pvhpose_synth::rigs;
 use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
 
+use crate::motion_args::MotionArgs;
 use crate::{render, CliResult};
 
 #[derive(Args)]
@@ -20,7 +21,7 @@ pub struct SynthArgs {
     /// Rig preset: ring8, h36m4, arc6 or panoptic.
     #[arg(long, default_value = "ring8")]
     rig: String,
-    /// Split: train, validation, test-seen or test-unseen.
+    /// Split: train, validation, test-seen, test-unseen or test-hard.
     #[arg(long, default_value = "train")]
     split: Split,
     /// Number of samples.
@@ -32,9 +33,8 @@ pub struct SynthArgs {
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
-    /// Motion-capture folder (the layout of shared/data/mocap).
-    #[arg(long, default_value = "../shared/data/mocap")]
-    mocap: PathBuf,
+    #[command(flatten)]
+    motion: MotionArgs,
     /// Segmentation faults: none, realistic or harsh.
     #[arg(long, default_value = "realistic")]
     faults: String,
@@ -73,13 +73,8 @@ pub fn run(a: SynthArgs) -> CliResult {
             a.faults
         )
     })?;
-    if !a.mocap.is_dir() {
-        return Err(format!(
-            "no motion-capture folder at {}; give --mocap DIR (the repository bundles a few clips in tests/data/mocap)",
-            a.mocap.display()
-        )
-        .into());
-    }
+    // Checked before any work: the folders exist, the rules parse.
+    a.motion.sources()?;
     let config = SampleConfig {
         matte_scale: a
             .matte_scale
@@ -88,6 +83,8 @@ pub fn run(a: SynthArgs) -> CliResult {
         faults,
         combine: a.combine,
         sequence: a.sequence.map(|len| SequenceConfig { len, fps: a.fps }),
+        bodies: a.motion.bodies,
+        scene: a.motion.scene(a.split),
         ..Default::default()
     };
     let pool = rayon::ThreadPoolBuilder::new()
@@ -105,7 +102,7 @@ pub fn run(a: SynthArgs) -> CliResult {
 
 fn make(a: &SynthArgs, config: SampleConfig) -> CliResult {
     let opts = DatasetOptions {
-        mocap: a.mocap.clone(),
+        sources: a.motion.sources()?,
         rig: a.rig.clone(),
         split: a.split,
         frames: a.frames,
@@ -122,6 +119,9 @@ fn make(a: &SynthArgs, config: SampleConfig) -> CliResult {
     let t0 = Instant::now();
     let summary = dataset::generate(&opts, &|done, _| bar.set_position(done as u64))?;
     bar.finish_and_clear();
+    for w in &summary.warnings {
+        eprintln!("warning: {w}");
+    }
     let secs = t0.elapsed().as_secs_f64();
     println!(
         "{} {} samples on {} in {} shards in {:.1} s ({:.1} samples/s on {} threads); {} not located; wrote {}",
@@ -142,7 +142,11 @@ fn make(a: &SynthArgs, config: SampleConfig) -> CliResult {
 /// PVH and the truth volume rendered from the same viewpoint.
 fn preview(a: &SynthArgs, config: SampleConfig) -> CliResult {
     let rig = rigs::preset(&a.rig)?;
-    let clips = dataset::load_clips(&a.mocap, a.split)?;
+    let loaded = dataset::load_sources(&a.motion.sources()?, a.split)?;
+    for w in &loaded.warnings {
+        eprintln!("warning: {w}");
+    }
+    let clips = loaded.clips;
     let gen = Generator::new(&rig, clips, a.split, a.seed, config)?;
     let samples = dataset::make_range(&gen, 0..4, true)?;
     let mut rows = Vec::new();

@@ -13,8 +13,9 @@ use crate::{Error, Result};
 /// What to make.
 #[derive(Clone, Debug)]
 pub struct DatasetOptions {
-    /// The mocap folder (e.g. `shared/data/mocap`).
-    pub mocap: PathBuf,
+    /// Where the motion comes from (e.g. `shared/data/mocap` and `shared/data/mocap-extra`)
+    /// and the user's split rules.
+    pub sources: library::Sources,
     /// Rig preset name ([`rigs::PRESETS`]).
     pub rig: String,
     /// Split.
@@ -40,21 +41,41 @@ pub struct Summary {
     pub samples: usize,
     /// Samples whose person the SDK's finder did not find.
     pub not_located: usize,
+    /// What the loading warned of ([`Loaded::warnings`]).
+    pub warnings: Vec<String>,
 }
 
-/// Load the split's clips from the library.
-pub fn load_clips(mocap: &Path, split: Split) -> Result<Vec<PreparedClip>> {
-    let clips: Vec<_> = library::catalogue(mocap)?
-        .into_iter()
-        .filter(|c| c.split == split)
-        .collect();
-    clips
+/// A split's clips, loaded.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// The clips, prepared.
+    pub clips: Vec<PreparedClip>,
+    /// What the user should know: files passed over, and what the retargeting assumed
+    /// for a degenerate skeleton; one line each.
+    pub warnings: Vec<String>,
+}
+
+/// Load the split's clips from every folder of `sources`.
+pub fn load_sources(sources: &library::Sources, split: Split) -> Result<Loaded> {
+    let cat = sources.catalogue()?;
+    let clips: Vec<_> = cat.clips.into_iter().filter(|c| c.split == split).collect();
+    let clips: Vec<PreparedClip> = clips
         .into_par_iter()
         .map(|c| {
-            let m = library::load(mocap, &c)?;
+            let m = library::load(&c)?;
             PreparedClip::new(c, &m)
         })
-        .collect()
+        .collect::<Result<_>>()?;
+    let mut warnings = cat.skipped;
+    for c in &clips {
+        warnings.extend(c.warnings.iter().cloned());
+    }
+    Ok(Loaded { clips, warnings })
+}
+
+/// Load the split's clips from one folder, with the library's own splits.
+pub fn load_clips(mocap: &Path, split: Split) -> Result<Vec<PreparedClip>> {
+    Ok(load_sources(&library::Sources::one(mocap), split)?.clips)
 }
 
 /// Check that `dir` can be written, before any work is done.
@@ -93,7 +114,7 @@ pub fn generate(
     }
     let rig = rigs::preset(&opts.rig)?;
     check_writable(&opts.out)?;
-    let clips = load_clips(&opts.mocap, opts.split)?;
+    let Loaded { clips, warnings } = load_sources(&opts.sources, opts.split)?;
     let gen = Generator::new(&rig, clips, opts.split, opts.seed, opts.config.clone())?;
     let mut shards = Vec::new();
     let mut not_located = 0;
@@ -117,6 +138,7 @@ pub fn generate(
         shards,
         samples: done,
         not_located,
+        warnings,
     })
 }
 
@@ -163,6 +185,8 @@ fn write_manifest(
         "joints_frame": "box frame: metres, origin at the box centre, axes = grid axes (z up)",
         "clips": gen.clips().iter().map(|c| &c.clip).collect::<Vec<_>>(),
         "subjects": gen.subjects(),
+        "bodies": cfg.bodies.unwrap_or(crate::subject::Bodies::of(opts.split)),
+        "scene": cfg.scene,
         "licences": licences,
         "licence_note": "Samples made from Bandai-Namco motion inherit CC BY-NC 4.0 (non-commercial), and so do models trained on them.",
     });

@@ -27,6 +27,7 @@
 
 #![deny(missing_docs)]
 
+pub mod augment;
 pub mod body;
 pub mod bvh;
 pub mod dataset;
@@ -34,6 +35,7 @@ pub mod faults;
 pub mod library;
 pub mod makehuman;
 pub mod mesh_raster;
+pub mod props;
 pub mod retarget;
 pub mod rigs;
 pub mod rng;

@@ -50,24 +50,30 @@ pub enum Split {
     TestSeen,
     /// Unseen actors (or styles), body shapes and clips.
     TestUnseen,
+    /// What the training set does not cover: children and large adults, crouching,
+    /// kneeling, sitting and lying, held-out martial-arts and dance clips, props beside
+    /// the subject, absent cameras.
+    TestHard,
 }
 
 impl Split {
     /// Every split.
-    pub const ALL: [Split; 4] = [
+    pub const ALL: [Split; 5] = [
         Split::Train,
         Split::Validation,
         Split::TestSeen,
         Split::TestUnseen,
+        Split::TestHard,
     ];
 
-    /// Its name: `train`, `validation`, `test-seen`, `test-unseen`.
+    /// Its name: `train`, `validation`, `test-seen`, `test-unseen`, `test-hard`.
     pub fn name(self) -> &'static str {
         match self {
             Split::Train => "train",
             Split::Validation => "validation",
             Split::TestSeen => "test-seen",
             Split::TestUnseen => "test-unseen",
+            Split::TestHard => "test-hard",
         }
     }
 
@@ -78,6 +84,7 @@ impl Split {
             Split::Validation => 2,
             Split::TestSeen => 3,
             Split::TestUnseen => 4,
+            Split::TestHard => 5,
         }
     }
 }
@@ -91,7 +98,10 @@ impl std::str::FromStr for Split {
             .ok_or_else(|| {
                 Error::arg(
                     "split",
-                    format!("`{s}`; expected train, validation, test-seen or test-unseen"),
+                    format!(
+                        "`{s}`; expected train, validation, test-seen, test-unseen or \
+                         test-hard"
+                    ),
                 )
             })
     }
@@ -100,9 +110,12 @@ impl std::str::FromStr for Split {
 /// One clip of the library.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Clip {
-    /// Path relative to the library root.
+    /// The motion folder it was found in (one of [`Sources::roots`]).
+    pub root: PathBuf,
+    /// Path relative to [`Clip::root`].
     pub path: PathBuf,
-    /// `bandai1`, `bandai2`, `cmu` or `deepmimic`.
+    /// `bandai1`, `bandai2`, `cmu`, `deepmimic`, `cmu-martial`, `cmu-iclone`, or `user`
+    /// for a BVH file known by its skeleton only.
     pub dataset: String,
     /// Who performed it, as far as the dataset says (`bandai`, `cmu05`, `deepmimic`...).
     pub actor: String,
@@ -116,11 +129,25 @@ pub struct Clip {
     pub licence: String,
     /// Its split.
     pub split: Split,
+    /// Frames dropped from the start (the T-pose that the iClone export prepends).
+    pub skip: u32,
 }
 
 const BANDAI_LICENCE: &str = "CC BY-NC 4.0 (Bandai Namco Research Motion Dataset)";
 const CMU_LICENCE: &str = "CMU Graphics Lab Motion Capture Database: free for research and commercial use, with acknowledgement";
 const DEEPMIMIC_LICENCE: &str = "MIT (DeepMimic)";
+const USER_LICENCE: &str = "the user's own (not known to this library)";
+
+/// BVH files that are not motion: the repository's hand-check fixture and the karate
+/// set's shared skeleton.
+fn not_motion(rel: &Path, stem: &str) -> bool {
+    stem == "handcheck"
+        || (stem == "standard"
+            && rel
+                .parent()
+                .and_then(|p| p.file_name())
+                .is_some_and(|d| d.to_string_lossy().starts_with("cmu_martial")))
+}
 
 /// Read a clip's identity from its file name, `None` for files that are not motion.
 fn identify(rel: &Path) -> Option<Clip> {
@@ -139,7 +166,41 @@ fn identify(rel: &Path) -> Option<Clip> {
             take,
             licence: licence.into(),
             split: Split::Train,
+            root: PathBuf::new(),
+            skip: 0,
         };
+    let in_folder = |prefix: &str| {
+        rel.components()
+            .any(|c| c.as_os_str().to_string_lossy().starts_with(prefix))
+    };
+    if ext == "bvh" && in_folder("cmu_martial") {
+        // acRNN's karate clips (CMU subject 135), `martial_NN.bvh`.
+        let take = stem.strip_prefix("martial_")?.parse().ok()?;
+        return Some(clip(
+            "cmu-martial",
+            "cmu135".into(),
+            stem,
+            "-",
+            take,
+            CMU_LICENCE,
+        ));
+    }
+    if ext == "bvh" && in_folder("cmu_iclone") {
+        // The iClone re-export of CMU subjects 1-7, `SSS_TT.bvh`; frame 0 is an added
+        // T-pose.
+        let (subject, trial) = stem.split_once('_')?;
+        let (subject, take): (u32, u32) = (subject.parse().ok()?, trial.parse().ok()?);
+        let mut c = clip(
+            "cmu-iclone",
+            format!("cmu{subject:02}"),
+            &format!("{subject:02}_{take:02}"),
+            "-",
+            take,
+            CMU_LICENCE,
+        );
+        c.skip = 1;
+        return Some(c);
+    }
     if ext == "bvh" {
         for (prefix, dataset) in [
             ("dataset-1_", "bandai1"),
@@ -163,7 +224,7 @@ fn identify(rel: &Path) -> Option<Clip> {
                 ));
             }
         }
-        if stem == "handcheck" {
+        if not_motion(rel, stem) {
             return None;
         }
         // CMU: `SS_TT` (subject, trial), possibly with a prefix or a suffix.
@@ -230,6 +291,16 @@ fn identify(rel: &Path) -> Option<Clip> {
     None
 }
 
+/// The iClone clips held out in `test-hard`: climbing, sitting and lowering to the
+/// ground (01_08, 01_14), bending over to scoop (02_06), swordplay (02_09), dance with a
+/// raised leg, a cartwheel-like start and a grand jete (05_05, 05_06, 05_17), a
+/// basketball shot (06_14).
+pub const ICLONE_HARD: &[&str] = &[
+    "01_08", "01_14", "02_06", "02_09", "05_05", "05_06", "05_17", "06_14",
+];
+/// The iClone clips of the validation split (a run, a dance, a dribble, a slow walk).
+pub const ICLONE_VALIDATION: &[&str] = &["02_03", "05_11", "06_05", "07_05"];
+
 /// Assign splits by the rules in the module docs.
 fn assign(clips: &mut [Clip]) {
     let mut actions: std::collections::BTreeMap<String, Vec<String>> = Default::default();
@@ -266,17 +337,244 @@ fn assign(clips: &mut [Clip]) {
                 _ if c.action == "60_05" || c.action == "131_03" => Split::TestSeen,
                 _ => Split::Train,
             },
-            _ => match c.action.as_str() {
+            "deepmimic" => match c.action.as_str() {
                 "dance_b" | "spinkick" | "zombie_walk" => Split::TestUnseen,
                 "jog" => Split::Validation,
                 _ => Split::Train,
             },
+            "cmu-martial" => match c.take {
+                9 | 10 => Split::TestHard,
+                8 => Split::Validation,
+                _ => Split::Train,
+            },
+            "cmu-iclone" => match c.action.as_str() {
+                a if ICLONE_HARD.contains(&a) => Split::TestHard,
+                a if ICLONE_VALIDATION.contains(&a) => Split::Validation,
+                _ => Split::Train,
+            },
+            // A clip known by its skeleton only is held out unless a rule says otherwise:
+            // a user's motion never enters training silently.
+            _ => Split::TestUnseen,
         };
     }
 }
 
-/// Every clip under `root` (searched recursively), sorted by path, with splits.
-pub fn catalogue(root: &Path) -> Result<Vec<Clip>> {
+/// A user's split rules: `PATTERN SPLIT` pairs. The first pattern that matches a clip's
+/// path (relative to its motion folder, `/`-separated; a pattern without `/` is also tried
+/// on the file name alone) decides the clip's split, over the library's own rules. Every
+/// rule must match at least one clip (a misspelt pattern is an error, not a silent no-op).
+#[derive(Clone, Debug, Default)]
+pub struct SplitRules {
+    rules: Vec<(String, globset::GlobMatcher, Split)>,
+}
+
+impl SplitRules {
+    /// No rules: the library's own splits.
+    pub fn new() -> SplitRules {
+        SplitRules::default()
+    }
+
+    /// Add a rule.
+    pub fn push(&mut self, pattern: &str, split: Split) -> Result<()> {
+        let glob = globset::Glob::new(pattern).map_err(|e| {
+            Error::arg(
+                "split rule",
+                format!("pattern `{pattern}`: {e}; expected a glob like `walks/*.bvh`"),
+            )
+        })?;
+        self.rules
+            .push((pattern.to_owned(), glob.compile_matcher(), split));
+        Ok(())
+    }
+
+    /// A rule written `PATTERN=SPLIT` (the command line's form).
+    pub fn push_arg(&mut self, arg: &str) -> Result<()> {
+        let (pattern, split) = arg.rsplit_once('=').ok_or_else(|| {
+            Error::arg(
+                "split rule",
+                format!("`{arg}`; expected PATTERN=SPLIT, like `walks/*.bvh=test-unseen`"),
+            )
+        })?;
+        self.push(pattern.trim(), split.trim().parse()?)
+    }
+
+    /// A split file: one `PATTERN SPLIT` pair a line; blank lines and lines starting
+    /// with `#` are ignored. Errors name the file and line.
+    pub fn parse(text: &str, file: &str) -> Result<SplitRules> {
+        let mut rules = SplitRules::new();
+        for (i, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let fields: Vec<&str> = line.split_whitespace().collect();
+            let [pattern, split] = fields[..] else {
+                return Err(Error::syntax(
+                    file,
+                    i + 1,
+                    format!("`{line}`; expected `PATTERN SPLIT`, like `walks/*.bvh test-unseen`"),
+                ));
+            };
+            let split: Split = split
+                .parse()
+                .map_err(|e: Error| Error::syntax(file, i + 1, e.to_string()))?;
+            rules
+                .push(pattern, split)
+                .map_err(|e| Error::syntax(file, i + 1, e.to_string()))?;
+        }
+        Ok(rules)
+    }
+
+    /// Read a split file ([`SplitRules::parse`]).
+    pub fn from_path(path: &Path) -> Result<SplitRules> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        SplitRules::parse(&text, &path.display().to_string())
+    }
+
+    /// Append `other`'s rules after these.
+    pub fn extend(&mut self, other: SplitRules) {
+        self.rules.extend(other.rules);
+    }
+
+    /// Whether there are no rules.
+    pub fn is_empty(&self) -> bool {
+        self.rules.is_empty()
+    }
+
+    /// The index of the first rule matching `rel`, and its split.
+    fn find(&self, rel: &Path) -> Option<(usize, Split)> {
+        let name = rel.file_name().map(Path::new);
+        self.rules.iter().enumerate().find_map(|(i, (p, m, s))| {
+            let hit = m.is_match(rel) || (!p.contains('/') && name.is_some_and(|n| m.is_match(n)));
+            hit.then_some((i, *s))
+        })
+    }
+}
+
+/// Where motion comes from: one or more folders (searched recursively) and the user's
+/// split rules.
+#[derive(Clone, Debug, Default)]
+pub struct Sources {
+    /// Motion folders, each holding any of the layouts [`catalogue`] knows.
+    pub roots: Vec<PathBuf>,
+    /// Splits given by the user, over the library's own.
+    pub rules: SplitRules,
+}
+
+/// What [`Sources::catalogue`] found.
+#[derive(Clone, Debug)]
+pub struct Catalogue {
+    /// Every clip, sorted by folder then path, with its split.
+    pub clips: Vec<Clip>,
+    /// Files passed over, one line each saying why (a BVH file whose skeleton no family
+    /// matches).
+    pub skipped: Vec<String>,
+}
+
+impl Sources {
+    /// One folder, the library's own splits.
+    pub fn one(root: &Path) -> Sources {
+        Sources {
+            roots: vec![root.to_path_buf()],
+            rules: SplitRules::new(),
+        }
+    }
+
+    /// Every clip of every folder. A file is a clip when its name says which data set it
+    /// comes from (the module docs), or when it is a BVH file whose skeleton a family of
+    /// [`retarget::Family`] matches (dataset `user`, actor its folder, action its file
+    /// name, split `test-unseen` unless a rule says otherwise).
+    pub fn catalogue(&self) -> Result<Catalogue> {
+        if self.roots.is_empty() {
+            return Err(Error::arg(
+                "mocap",
+                "no motion folder given; expected at least one",
+            ));
+        }
+        let mut clips = Vec::new();
+        let mut skipped = Vec::new();
+        for root in &self.roots {
+            let mut found = Vec::new();
+            for rel in files_under(root)? {
+                let name = rel.file_name().map(|n| n.to_string_lossy().to_string());
+                if let Some(mut c) = identify(&rel) {
+                    c.root = root.clone();
+                    found.push(c);
+                    continue;
+                }
+                let Some(stem) = name.as_deref().and_then(|n| n.strip_suffix(".bvh")) else {
+                    continue;
+                };
+                if not_motion(&rel, stem) {
+                    continue;
+                }
+                match skeleton_family(&root.join(&rel)) {
+                    Ok(_) => found.push(Clip {
+                        root: root.clone(),
+                        path: rel.clone(),
+                        dataset: "user".into(),
+                        actor: rel
+                            .parent()
+                            .and_then(|p| p.file_name())
+                            .map(|d| d.to_string_lossy().to_string())
+                            .unwrap_or_else(|| "user".into()),
+                        action: stem.to_owned(),
+                        style: "-".into(),
+                        take: 1,
+                        licence: USER_LICENCE.into(),
+                        split: Split::TestUnseen,
+                        skip: 0,
+                    }),
+                    Err(e) => skipped.push(format!("skipped {}: {e}", root.join(&rel).display())),
+                }
+            }
+            if found.is_empty() {
+                return Err(Error::arg(
+                    "mocap",
+                    format!(
+                        "{} holds no motion this library knows (Bandai-Namco, CMU, DeepMimic, \
+                         or BVH files of a skeleton family it retargets); expected a folder \
+                         like shared/data/mocap{}",
+                        root.display(),
+                        if skipped.is_empty() {
+                            String::new()
+                        } else {
+                            format!(" ({})", skipped.join("; "))
+                        }
+                    ),
+                ));
+            }
+            assign(&mut found);
+            clips.extend(found);
+        }
+        let mut used = vec![false; self.rules.rules.len()];
+        for c in clips.iter_mut() {
+            if let Some((i, split)) = self.rules.find(&c.path) {
+                c.split = split;
+                used[i] = true;
+            }
+        }
+        if let Some(i) = used.iter().position(|u| !u) {
+            return Err(Error::arg(
+                "split rule",
+                format!(
+                    "`{}` matches no clip of {}; expected a pattern over the clips' paths \
+                     relative to their folder, like `walks/*.bvh`",
+                    self.rules.rules[i].0,
+                    self.roots
+                        .iter()
+                        .map(|r| r.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        }
+        Ok(Catalogue { clips, skipped })
+    }
+}
+
+/// Every file under `root`, relative to it, sorted.
+fn files_under(root: &Path) -> Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     let mut stack = vec![root.to_path_buf()];
     while let Some(dir) = stack.pop() {
@@ -294,19 +592,26 @@ pub fn catalogue(root: &Path) -> Result<Vec<Clip>> {
         }
     }
     files.sort();
-    let mut clips: Vec<Clip> = files.iter().filter_map(|f| identify(f)).collect();
-    if clips.is_empty() {
-        return Err(Error::arg(
-            "mocap",
-            format!(
-                "{} holds no motion this library knows (Bandai-Namco, CMU BVH, DeepMimic); \
-                 expected a folder like shared/data/mocap",
-                root.display()
-            ),
-        ));
-    }
-    assign(&mut clips);
-    Ok(clips)
+    Ok(files)
+}
+
+/// The skeleton family of a BVH file, read from its HIERARCHY alone.
+fn skeleton_family(path: &Path) -> Result<retarget::Family> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let file = path.display().to_string();
+    let end = text
+        .match_indices("MOTION")
+        .find(|(i, _)| *i == 0 || text.as_bytes()[i - 1] == b'\n')
+        .map_or(text.len(), |(i, _)| i);
+    let header = format!("{}\nMOTION\nFrames: 0\nFrame Time: 0.01\n", &text[..end]);
+    let bvh = crate::bvh::Bvh::parse_named(&header, &file)?;
+    Ok(retarget::BvhRetarget::new(&bvh)?.family())
+}
+
+/// Every clip under `root` (searched recursively), sorted by path, with the library's
+/// own splits ([`Sources::catalogue`] of one folder).
+pub fn catalogue(root: &Path) -> Result<Vec<Clip>> {
+    Ok(Sources::one(root).catalogue()?.clips)
 }
 
 /// The quarter turn about z that [`load`] gives every clip (x -> -y, y -> x; see the
@@ -318,8 +623,14 @@ pub fn clip_turn() -> Rotation3<f32> {
 /// Load a clip's motion onto the canonical skeleton, turned by [`clip_turn`]. DeepMimic
 /// clips need the character file (`humanoid3d_character.txt`, or the repository copy's
 /// `deepmimic_humanoid3d_character.txt`), found beside the clip or one folder up.
-pub fn load(root: &Path, clip: &Clip) -> Result<Motion26> {
-    let mut motion = retarget_clip(root, clip)?;
+pub fn load(clip: &Clip) -> Result<Motion26> {
+    let mut motion = retarget_clip(&clip.root, clip)?;
+    let skip = (clip.skip as usize).min(motion.frames.len().saturating_sub(1));
+    motion.frames.drain(..skip);
+    motion.times.drain(..skip);
+    if let Some(&t0) = motion.times.first() {
+        motion.times.iter_mut().for_each(|t| *t -= t0);
+    }
     let turn = clip_turn();
     for joint in motion.frames.iter_mut().flatten() {
         *joint = (turn * Vector3::from(*joint)).into();
@@ -446,7 +757,7 @@ mod tests {
         let e = "testing".parse::<Split>().unwrap_err();
         assert_eq!(
             e.to_string(),
-            "invalid `split`: `testing`; expected train, validation, test-seen or test-unseen"
+            "invalid `split`: `testing`; expected train, validation, test-seen, test-unseen or test-hard"
         );
     }
 }

@@ -4,25 +4,36 @@
 //!
 //! # The asset
 //!
-//! `synth/assets/makehuman/body.bin` (about 3.2 MB, embedded in the library with
+//! `synth/assets/makehuman/body.bin` (about 5.4 MB, embedded in the library with
 //! `include_bytes!`, so nothing is read at run time) is made by
 //! `synth/tools/make_body_asset.py` from the MakeHuman files; its docstring documents
 //! the binary layout and `synth/assets/makehuman/CREDITS.md` the licence. It holds the
 //! `body` group of the base mesh (13,380 vertices, 26,756 triangles, closed and
 //! outward-oriented), in metres, z up, the subject's left towards +x and **the body
 //! facing -y**; the 4 largest skinning weights per vertex; the rig's joint points (the
-//! means of MakeHuman's joint-cube helpers); and 56 macro targets as per-vertex deltas
-//! quantised to 0.1 mm, with the matching delta of every joint point.
+//! means of MakeHuman's joint-cube helpers); and 108 macro targets (adults, children
+//! and babies) as per-vertex deltas quantised to 0.1 mm, with the matching delta of
+//! every joint point.
 //!
 //! # Shape
 //!
-//! [`Shape`] holds MakeHuman's macro parameters, each in [0, 1], combined as MakeHuman
-//! does: every target is weighted by the product of its parameters' weights, where a
-//! parameter interpolates linearly between the provided extremes (and, for the
-//! three-level ones, through the average):
+//! [`Shape`] holds MakeHuman's macro parameters, each in [0, 1] (`youth` in [0, 2]),
+//! combined as MakeHuman does: every target is weighted by the product of its
+//! parameters' weights, where a parameter interpolates linearly between the provided
+//! extremes (and, for the three-level ones, through the average):
 //!
 //! - gender `g`: female `1 - g`, male `g`;
-//! - age `a`: young `1 - a`, old `a` (MakeHuman's age 0.5 to 1.0: 25 to 90 years);
+//! - the age anchor, from `youth` `y` and `age` `a`:
+//!   - `y = 0` (an adult): young `1 - a`, old `a` (MakeHuman's age 0.5 to 1.0: 25 to
+//!     90 years);
+//!   - `0 < y <= 1`: young `1 - y`, child `y` (MakeHuman's age 0.5 down to 0.1875: 25
+//!     to 10 years);
+//!   - `1 < y <= 2`: child `2 - y`, baby `y - 1` (MakeHuman's age 0.1875 down to 0: 10
+//!     years to 1 year);
+//!
+//!   so `age` only counts for adults (`y = 0`; a child or baby is never also old), and
+//!   `y = 0` gives exactly the adult shape of the first line ([`Shape::years`] gives
+//!   the approximate age the blend stands for);
 //! - muscle and weight `m`: min `max(0, 1 - 2m)`, max `max(0, 2m - 1)`, average the rest;
 //! - height `h`: min `max(0, 1 - 2h)`, max `max(0, 2h - 1)` (0.5: no height target);
 //! - proportions `p`: uncommon `max(0, 1 - 2p)`, ideal `max(0, 2p - 1)`.
@@ -30,12 +41,14 @@
 //! The targets applied are `race-{gender}-{age}` (MakeHuman's default race mix, 1/3 of
 //! each of its three races, the part of the shape that carries gender and age),
 //! `universal-{gender}-{age}-{muscle}-{weight}`, `height-{gender}-{age}-{height}` and
-//! `proportions-{gender}-{age}-{proportions}` (MakeHuman also varies the last two with
-//! muscle and weight; the asset keeps the average-muscle, average-weight ones: the
-//! others differ from them by under 0.4 mm per vertex on average, a few centimetres at
-//! most, but for one odd MakeHuman file). The joints move with the targets
-//! exactly as in MakeHuman: each rig joint is the mean of its joint-cube vertices, and
-//! the targets move those too. The shaped body is then placed with its lowest vertex
+//! `proportions-{gender}-{age}-{proportions}`, `{age}` being each of the age anchors
+//! young, old, child and baby (MakeHuman ships no baby proportions targets, so the baby
+//! part of a shape ignores proportions, as in MakeHuman; MakeHuman also varies the
+//! height and proportions targets with muscle and weight; the asset keeps the
+//! average-muscle, average-weight ones: the others differ from them by under 0.4 mm
+//! per vertex on average, a few centimetres at most, but for one odd MakeHuman file).
+//! The joints move with the targets exactly as in MakeHuman: each rig joint is the
+//! mean of its joint-cube vertices, and the targets move those too. The shaped body is then placed with its lowest vertex
 //! at z = 0 and its pelvis (the midpoint of the hip joints) at x = y = 0.
 //!
 //! # Posing
@@ -108,13 +121,14 @@ const MIN_SCALE: f64 = 0.2;
 /// See [`MIN_SCALE`].
 const MAX_SCALE: f64 = 5.0;
 
-/// A subject's body shape: MakeHuman's macro parameters, each in [0, 1] (see the module
-/// documentation for how they combine).
+/// A subject's body shape: MakeHuman's macro parameters, each in [0, 1] but `youth` in
+/// [0, 2] (see the module documentation for how they combine).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Shape {
     /// 0 female, 1 male.
     pub gender: f64,
-    /// 0 young adult (25 years), 1 old (90 years).
+    /// 0 young adult (25 years), 1 old (90 years). Only for adults: ignored when
+    /// `youth > 0`.
     pub age: f64,
     /// 0 thinnest, 0.5 average, 1 heaviest (48, 55 and 61 litres for the default other
     /// parameters).
@@ -127,6 +141,13 @@ pub struct Shape {
     pub height: f64,
     /// 0 uncommon, 0.5 regular, 1 ideal proportions.
     pub proportions: f64,
+    /// Youth, in [0, 2]: 0 the adult that `age` describes; from 0 to 1 MakeHuman's
+    /// young adult (25 years) blends linearly into its child (10 years), from 1 to 2
+    /// the child into its baby (1 year). When `youth > 0`, `age` is ignored. Defaults
+    /// to 0 when missing from serialised shapes. For the default other parameters the
+    /// body is 1.66 m tall at 0, 1.31 m at 1, 0.96 m at 1.5 and 0.60 m at 2.
+    #[serde(default)]
+    pub youth: f64,
 }
 
 impl Default for Shape {
@@ -139,12 +160,13 @@ impl Default for Shape {
             muscle: 0.5,
             height: 0.5,
             proportions: 0.5,
+            youth: 0.0,
         }
     }
 }
 
 impl Shape {
-    /// Check every parameter is finite and in [0, 1].
+    /// Check every parameter is finite and in [0, 1], `youth` in [0, 2].
     pub fn validate(&self) -> Result<()> {
         let fields = [
             ("shape.gender", self.gender),
@@ -159,7 +181,30 @@ impl Shape {
                 return Err(Error::arg(name, format!("{v}; expected a value in [0, 1]")));
             }
         }
+        if !(0.0..=2.0).contains(&self.youth) {
+            return Err(Error::arg(
+                "shape.youth",
+                format!(
+                    "{}; expected a value in [0, 2] (0 adult, 1 child, 2 baby)",
+                    self.youth
+                ),
+            ));
+        }
         Ok(())
+    }
+
+    /// The age in years that the shape stands for, approximately (MakeHuman's own
+    /// mapping of its age anchors): `25 + 65 age` for an adult (`youth` 0), else 25
+    /// years at `youth` 0 down to 10 at `youth` 1 and 1 year at `youth` 2, linearly in
+    /// between.
+    pub fn years(&self) -> f64 {
+        if self.youth <= 0.0 {
+            25.0 + 65.0 * self.age
+        } else if self.youth <= 1.0 {
+            25.0 - 15.0 * self.youth
+        } else {
+            10.0 - 9.0 * (self.youth - 1.0)
+        }
     }
 
     /// The weight of each target of the asset that this shape uses.
@@ -170,7 +215,13 @@ impl Shape {
             [(lo, l), (mid, 1.0 - l - h), (hi, h)]
         };
         let genders = [("female", 1.0 - self.gender), ("male", self.gender)];
-        let ages = [("young", 1.0 - self.age), ("old", self.age)];
+        let ages = if self.youth <= 0.0 {
+            [("young", 1.0 - self.age), ("old", self.age)]
+        } else if self.youth <= 1.0 {
+            [("young", 1.0 - self.youth), ("child", self.youth)]
+        } else {
+            [("child", 2.0 - self.youth), ("baby", self.youth - 1.0)]
+        };
         let muscles = three(self.muscle, "minmuscle", "averagemuscle", "maxmuscle");
         let weights = three(self.weight, "minweight", "averageweight", "maxweight");
         let heights = three(self.height, "minheight", "", "maxheight");
@@ -199,7 +250,8 @@ impl Shape {
                     }
                 }
                 for (p, wp) in props {
-                    if !p.is_empty() {
+                    // MakeHuman ships no baby proportions targets.
+                    if !p.is_empty() && a != "baby" {
                         out.push((format!("proportions-{g}-{a}-{p}"), ga * wp));
                     }
                 }
@@ -599,7 +651,8 @@ pub struct MakeHumanBody {
 }
 
 impl MakeHumanBody {
-    /// Build the subject with shape `shape` (every parameter in [0, 1]).
+    /// Build the subject with shape `shape` (every parameter in [0, 1], `youth` in
+    /// [0, 2]).
     pub fn new(shape: Shape) -> Result<MakeHumanBody> {
         shape.validate()?;
         let a = asset()?;

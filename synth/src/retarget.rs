@@ -115,6 +115,9 @@ pub enum Family {
     Daz,
     /// DeepMimic's `humanoid3d` character.
     DeepMimic,
+    /// Reallusion Character Creator / iClone `CC_Base` rig (CMU re-exported from iClone:
+    /// `CC_Base_L_Thigh`, `CC_Base_Spine02`, ..., with twist and share bones).
+    CcBase,
 }
 
 const BANDAI_SIG: &[&str] = &[
@@ -211,14 +214,41 @@ const DEEPMIMIC_SIG: &[&str] = &[
     "left_wrist",
 ];
 
+const CC_SIG: &[&str] = &[
+    "CC_Base_Hip",
+    "CC_Base_Pelvis",
+    "CC_Base_L_Thigh",
+    "CC_Base_L_Calf",
+    "CC_Base_L_Foot",
+    "CC_Base_L_ToeBase",
+    "CC_Base_R_Thigh",
+    "CC_Base_R_Calf",
+    "CC_Base_R_Foot",
+    "CC_Base_R_ToeBase",
+    "CC_Base_Waist",
+    "CC_Base_Spine01",
+    "CC_Base_Spine02",
+    "CC_Base_NeckTwist01",
+    "CC_Base_Head",
+    "CC_Base_L_Clavicle",
+    "CC_Base_L_Upperarm",
+    "CC_Base_L_Forearm",
+    "CC_Base_L_Hand",
+    "CC_Base_R_Clavicle",
+    "CC_Base_R_Upperarm",
+    "CC_Base_R_Forearm",
+    "CC_Base_R_Hand",
+];
+
 impl Family {
     /// All families.
-    pub const ALL: [Family; 5] = [
+    pub const ALL: [Family; 6] = [
         Family::Bandai,
         Family::CmuMotionBuilder,
         Family::Cmu3dsMax,
         Family::Daz,
         Family::DeepMimic,
+        Family::CcBase,
     ];
 
     /// A short human-readable name.
@@ -229,6 +259,7 @@ impl Family {
             Family::Cmu3dsMax => "CMU 3dsMax-style (31 joints)",
             Family::Daz => "CMU Daz-style (43 joints)",
             Family::DeepMimic => "DeepMimic humanoid3d (15 joints)",
+            Family::CcBase => "iClone CC_Base (about 100 joints)",
         }
     }
 
@@ -240,6 +271,7 @@ impl Family {
             Family::Cmu3dsMax => MAX_SIG,
             Family::Daz => DAZ_SIG,
             Family::DeepMimic => DEEPMIMIC_SIG,
+            Family::CcBase => CC_SIG,
         }
     }
 
@@ -275,6 +307,8 @@ impl std::fmt::Display for Family {
 pub struct Motion26 {
     /// The source family.
     pub family: Family,
+    /// What the retargeting assumed for a degenerate skeleton ([`BvhRetarget::warnings`]).
+    pub warnings: Vec<String>,
     /// The source file (or `<memory>`).
     pub source: String,
     /// Start time of each frame, seconds from the first.
@@ -345,6 +379,15 @@ enum Crown {
     Point(Pt),
     /// Rule A: along the head joint's local axis to 0.182 H above the neck.
     Extend { joint: usize, axis: Vector3<f64> },
+    /// The head bone continued: from `joint` along its local `axis` (the incoming bone's
+    /// direction in its own frame, so turned by the head's rotation), as far again as
+    /// the bone from `from` to `joint` (the crown of a CMU skeleton whose `Head` end site
+    /// is missing: CMU's end site is as long as the upper-neck bone, 1.77 against 1.76).
+    Continue {
+        joint: usize,
+        from: usize,
+        axis: Vector3<f64>,
+    },
     /// Rule B: above the eyes along the head's local up axis.
     Eyes {
         joint: usize,
@@ -393,11 +436,39 @@ struct Lookup<'a> {
     names: Vec<&'a str>,
     file: &'a str,
     family: Family,
+    /// What was assumed for a degenerate skeleton, one line each.
+    warnings: std::cell::RefCell<Vec<String>>,
 }
 
 impl Lookup<'_> {
     fn get(&self, name: &str, needed_for: C) -> Result<usize> {
         self.any(&[name], needed_for)
+    }
+
+    fn find(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|m| *m == name)
+    }
+
+    fn warn(&self, message: String) {
+        self.warnings
+            .borrow_mut()
+            .push(format!("{}: {message}", self.file));
+    }
+
+    /// The hand's direction towards `fingers`, or, when the skeleton has no such joint
+    /// (a hand without fingers), along the forearm, with a warning.
+    fn hand_toward(&self, fingers: &[&str], needed_for: C) -> HandDir {
+        match fingers.iter().find_map(|n| self.find(n)) {
+            Some(i) => HandDir::Toward(i),
+            None => {
+                self.warn(format!(
+                    "no `{}`: `{}` assumed straight along the forearm",
+                    fingers.join("` or `"),
+                    needed_for.name()
+                ));
+                HandDir::Forearm
+            }
+        }
     }
 
     fn any(&self, names: &[&str], needed_for: C) -> Result<usize> {
@@ -423,14 +494,16 @@ fn side_names(family: Family, left: bool) -> impl Fn(&str) -> String {
         }
         Family::Daz => format!("{}{base}", if left { "l" } else { "r" }),
         Family::DeepMimic => format!("{}_{base}", if left { "left" } else { "right" }),
+        Family::CcBase => format!("CC_Base_{}_{base}", if left { "L" } else { "R" }),
     }
 }
 
-fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
+fn bvh_rules(bvh: &Bvh, family: Family) -> Result<(Rules, Vec<String>)> {
     let lk = Lookup {
         names: bvh.joint_names(),
         file: bvh.source(),
         family,
+        warnings: Default::default(),
     };
     let unit_offset = |j: usize, needed_for: C| -> Result<Vector3<f64>> {
         let o = bvh.joints()[j].offset;
@@ -463,16 +536,16 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
                 let collar = lk.get(&s("Shoulder"), c(C::LClavicle, C::RClavicle))?;
                 let shoulder = lk.get(&s("Arm"), c(C::LShoulder, C::RShoulder))?;
                 let fingers = if left {
-                    lk.any(&["LFingers", "LeftHandIndex1"], C::LHandTip)?
+                    lk.hand_toward(&["LFingers", "LeftHandIndex1"], C::LHandTip)
                 } else {
-                    lk.any(&["RFingers", "RightHandIndex1"], C::RHandTip)?
+                    lk.hand_toward(&["RFingers", "RightHandIndex1"], C::RHandTip)
                 };
                 Side {
                     clavicle: Pt::Lerp(collar, shoulder, 0.25),
                     shoulder,
                     elbow: lk.get(&s("ForeArm"), c(C::LElbow, C::RElbow))?,
                     wrist: lk.get(&s("Hand"), c(C::LWrist, C::RWrist))?,
-                    hand: HandDir::Toward(fingers),
+                    hand: fingers,
                     hip: lk.get(&s("UpLeg"), c(C::LHip, C::RHip))?,
                     knee: lk.get(&s("Leg"), c(C::LKnee, C::RKnee))?,
                     ankle: lk.get(&s("Foot"), c(C::LAnkle, C::RAnkle))?,
@@ -482,16 +555,16 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
             Family::Cmu3dsMax => {
                 let collar = lk.get(&s("Collar"), c(C::LClavicle, C::RClavicle))?;
                 let shoulder = lk.get(&s("Shoulder"), c(C::LShoulder, C::RShoulder))?;
-                let fingers = lk.get(
-                    if left { "LFingers" } else { "RFingers" },
+                let fingers = lk.hand_toward(
+                    &[if left { "LFingers" } else { "RFingers" }],
                     c(C::LHandTip, C::RHandTip),
-                )?;
+                );
                 Side {
                     clavicle: Pt::Lerp(collar, shoulder, 0.25),
                     shoulder,
                     elbow: lk.get(&s("Elbow"), c(C::LElbow, C::RElbow))?,
                     wrist: lk.get(&s("Wrist"), c(C::LWrist, C::RWrist))?,
-                    hand: HandDir::Toward(fingers),
+                    hand: fingers,
                     hip: lk.get(&s("Hip"), c(C::LHip, C::RHip))?,
                     knee: lk.get(&s("Knee"), c(C::LKnee, C::RKnee))?,
                     ankle: lk.get(&s("Ankle"), c(C::LAnkle, C::RAnkle))?,
@@ -503,18 +576,61 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
                 shoulder: lk.get(&s("Shldr"), c(C::LShoulder, C::RShoulder))?,
                 elbow: lk.get(&s("ForeArm"), c(C::LElbow, C::RElbow))?,
                 wrist: lk.get(&s("Hand"), c(C::LWrist, C::RWrist))?,
-                hand: HandDir::Toward(lk.get(&s("Mid1"), c(C::LHandTip, C::RHandTip))?),
+                hand: lk.hand_toward(&[&s("Mid1")], c(C::LHandTip, C::RHandTip)),
                 hip: lk.get(&s("Thigh"), c(C::LHip, C::RHip))?,
                 knee: lk.get(&s("Shin"), c(C::LKnee, C::RKnee))?,
                 ankle: lk.get(&s("Foot"), c(C::LAnkle, C::RAnkle))?,
                 toe: Pt::J(lk.get(&format!("{}/end", s("Foot")), c(C::LToe, C::RToe))?),
             },
+            Family::CcBase => Side {
+                clavicle: Pt::J(lk.get(&s("Clavicle"), c(C::LClavicle, C::RClavicle))?),
+                shoulder: lk.get(&s("Upperarm"), c(C::LShoulder, C::RShoulder))?,
+                elbow: lk.get(&s("Forearm"), c(C::LElbow, C::RElbow))?,
+                wrist: lk.get(&s("Hand"), c(C::LWrist, C::RWrist))?,
+                hand: lk.hand_toward(&[&s("Mid1")], c(C::LHandTip, C::RHandTip)),
+                hip: lk.get(&s("Thigh"), c(C::LHip, C::RHip))?,
+                knee: lk.get(&s("Calf"), c(C::LKnee, C::RKnee))?,
+                ankle: lk.get(&s("Foot"), c(C::LAnkle, C::RAnkle))?,
+                toe: Pt::J(lk.get(&s("ToeBase"), c(C::LToe, C::RToe))?),
+            },
             Family::DeepMimic => return Err(deepmimic_not_bvh()),
+        })
+    };
+    // The crown from a `Head` end site, or, when it is missing or has zero length (as in
+    // some retargeted libraries), the head bone continued, with a warning.
+    let crown_site = |head: usize| -> Result<Crown> {
+        let site = lk
+            .find("Head/end")
+            .filter(|&i| unit(bvh.joints()[i].offset).is_some());
+        if let Some(i) = site {
+            return Ok(Crown::Point(Pt::J(i)));
+        }
+        lk.warn(format!(
+            "the `Head` end site is {}: `head_top` assumed as far beyond `Head` as `Head` is \
+             from its parent, along that bone turned by the head",
+            if lk.find("Head/end").is_some() {
+                "zero-length"
+            } else {
+                "missing"
+            }
+        ));
+        let from = bvh.joints()[head]
+            .parent
+            .ok_or_else(|| Error::MissingJoint {
+                file: bvh.source().to_owned(),
+                family: family.name().to_owned(),
+                joint: "a parent of `Head`".into(),
+                needed_for: C::HeadTop.name().to_owned(),
+            })?;
+        Ok(Crown::Continue {
+            joint: head,
+            from,
+            axis: unit_offset(head, C::HeadTop)?,
         })
     };
     let left = side(true)?;
     let right = side(false)?;
-    Ok(match family {
+    let rules = match family {
         Family::Bandai => {
             let head = lk.get("Head", C::Head)?;
             Rules {
@@ -541,7 +657,7 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
                 chest: Pt::J(spine),
                 neck: Pt::Lerp(neck, neck1, 0.5),
                 head: Pt::Lerp(neck1, head, 0.5),
-                crown: Crown::Point(Pt::J(lk.get("Head/end", C::HeadTop)?)),
+                crown: crown_site(head)?,
                 left,
                 right,
             }
@@ -557,7 +673,7 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
                 chest: Pt::J(chest),
                 neck: Pt::Lerp(lowerneck, neck, 0.5),
                 head: Pt::Lerp(neck, head, 0.5),
-                crown: Crown::Point(Pt::J(lk.get("Head/end", C::HeadTop)?)),
+                crown: crown_site(head)?,
                 left,
                 right,
             }
@@ -579,8 +695,24 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<Rules> {
                 right,
             }
         }
+        Family::CcBase => {
+            let head = lk.get("CC_Base_Head", C::Head)?;
+            Rules {
+                spine: Pt::J(lk.get("CC_Base_Spine01", C::Spine)?),
+                chest: Pt::J(lk.get("CC_Base_Spine02", C::Chest)?),
+                neck: Pt::J(lk.get("CC_Base_NeckTwist01", C::Neck)?),
+                head: Pt::J(head),
+                crown: Crown::Extend {
+                    joint: head,
+                    axis: unit_offset(head, C::HeadTop)?,
+                },
+                left,
+                right,
+            }
+        }
         Family::DeepMimic => return Err(deepmimic_not_bvh()),
-    })
+    };
+    Ok((rules, lk.warnings.into_inner()))
 }
 
 fn deepmimic_not_bvh() -> Error {
@@ -638,6 +770,10 @@ fn apply_rules(p: &[JointPose], r: &Rules) -> Pose {
     out[C::Head.index()] = head;
     out[C::HeadTop.index()] = match r.crown {
         Crown::Point(pt) => pt.eval(p),
+        Crown::Continue { joint, from, axis } => {
+            let u = unit(p[joint].rotation * axis).unwrap_or(Vector3::z());
+            p[joint].position + u * (p[joint].position - p[from].position).norm()
+        }
         Crown::Extend { joint, axis } => {
             let u = unit(p[joint].rotation * axis).unwrap_or(Vector3::z());
             let l = (NECK_TO_CROWN_FRACTION * h - (head - neck).norm()).max(0.06 * h);
@@ -667,6 +803,7 @@ fn apply_rules(p: &[JointPose], r: &Rules) -> Pose {
 pub struct BvhRetarget {
     family: Family,
     rules: Rules,
+    warnings: Vec<String>,
 }
 
 impl BvhRetarget {
@@ -683,15 +820,23 @@ impl BvhRetarget {
 
     /// Resolves the rules of a given family (errors as [`BvhRetarget::new`]).
     pub fn with_family(bvh: &Bvh, family: Family) -> Result<BvhRetarget> {
+        let (rules, warnings) = bvh_rules(bvh, family)?;
         Ok(BvhRetarget {
             family,
-            rules: bvh_rules(bvh, family)?,
+            rules,
+            warnings,
         })
     }
 
     /// The family.
     pub fn family(&self) -> Family {
         self.family
+    }
+
+    /// What was assumed because the skeleton lacks something a rule reads (a zero-length
+    /// `Head` end site, a hand without fingers), one line each; empty for a whole one.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// The canonical pose of one frame. `scratch` holds the FK result (reused between
@@ -716,6 +861,7 @@ impl BvhRetarget {
         }
         Ok(Motion26 {
             family: self.family,
+            warnings: self.warnings.clone(),
             source: bvh.source().to_owned(),
             times: (0..bvh.num_frames())
                 .map(|i| i as f64 * bvh.frame_time())
@@ -779,6 +925,7 @@ pub fn guess_units(bvh: &Bvh) -> Result<Units> {
             &[Units::Cmu, Units::Metres, Units::Centimetres, Units::Inches]
         }
         Family::Daz => &[Units::Centimetres, Units::Metres, Units::Scale(1.28)],
+        Family::CcBase => &[Units::Centimetres, Units::Metres],
         Family::DeepMimic => &[Units::Metres],
     };
     if bvh.num_frames() == 0 {
@@ -1171,6 +1318,7 @@ pub fn retarget_deepmimic(ch: &DeepMimicCharacter, motion: &DeepMimicMotion) -> 
         names: ch.joints.iter().map(|j| j.name.as_str()).collect(),
         file: &ch.source,
         family: Family::DeepMimic,
+        warnings: Default::default(),
     };
     let chest = lk.get("chest", C::Spine)?;
     let neck = lk.get("neck", C::Neck)?;
@@ -1222,6 +1370,7 @@ pub fn retarget_deepmimic(ch: &DeepMimicCharacter, motion: &DeepMimicMotion) -> 
     }
     Ok(Motion26 {
         family: Family::DeepMimic,
+        warnings: Vec::new(),
         source: motion.source.clone(),
         times,
         frames,

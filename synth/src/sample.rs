@@ -20,11 +20,76 @@ use crate::library::{Clip, Split};
 use crate::retarget::Motion26;
 use crate::rng::rng_for;
 use crate::silhouette::RayTable;
-use crate::subject::{self, Subject};
+use crate::subject::{Bodies, Subject};
 use crate::{Error, Result};
 
 /// Stream id of the per-sequence draws (far from the per-camera fault streams).
 const SEQUENCE_STREAM: u64 = 1 << 40;
+/// Stream ids of the scene's draws (props, pose augmentation, absent cameras), apart
+/// from every other stream so that a scene left at its default changes no sample.
+const PROPS_STREAM: u64 = (1 << 40) + 1;
+const AUGMENT_STREAM: u64 = (1 << 40) + 2;
+const ABSENT_STREAM: u64 = (1 << 40) + 3;
+
+/// What is in the scene besides the subject, and what the clips do not hold: the hard
+/// cases. All off by default; [`Scene::hard`] is test-hard's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
+pub struct Scene {
+    /// Up to this many static props (boxes, balls, chairs) beside the subject, fixed for
+    /// a sequence ([`crate::props`]).
+    pub props: u32,
+    /// Up to this many cameras absent in a frame (half the frames have some), never
+    /// leaving fewer than 3.
+    pub absent_cameras: u32,
+    /// Poses augmented ([`crate::augment`]): upper and lower body from different clips,
+    /// joint-angle changes, the body pitched or rolled; the same draw for every frame of
+    /// a sequence.
+    pub augment: bool,
+}
+
+/// A scene as chosen by the user: each field given or left to the split's own
+/// ([`Scene::of`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SceneChoice {
+    /// [`Scene::props`], if given.
+    pub props: Option<u32>,
+    /// [`Scene::absent_cameras`], if given.
+    pub absent_cameras: Option<u32>,
+    /// [`Scene::augment`], if given.
+    pub augment: Option<bool>,
+}
+
+impl SceneChoice {
+    /// The scene for `split`.
+    pub fn for_split(self, split: Split) -> Scene {
+        let d = Scene::of(split);
+        Scene {
+            props: self.props.unwrap_or(d.props),
+            absent_cameras: self.absent_cameras.unwrap_or(d.absent_cameras),
+            augment: self.augment.unwrap_or(d.augment),
+        }
+    }
+}
+
+impl Scene {
+    /// test-hard's scene: up to 2 props, up to 2 absent cameras, augmented poses.
+    pub fn hard() -> Scene {
+        Scene {
+            props: 2,
+            absent_cameras: 2,
+            augment: true,
+        }
+    }
+
+    /// The scene `split` uses unless told otherwise ([`Scene::hard`] for test-hard, none
+    /// for the others).
+    pub fn of(split: Split) -> Scene {
+        match split {
+            Split::TestHard => Scene::hard(),
+            _ => Scene::default(),
+        }
+    }
+}
 
 /// How samples are made.
 #[derive(Clone, Debug)]
@@ -52,6 +117,10 @@ pub struct SampleConfig {
     /// Consecutive frames instead of independent ones (for temporal models and
     /// evaluation with smoothing); `None`: every sample draws its own frame.
     pub sequence: Option<SequenceConfig>,
+    /// Which bodies; `None`: the split's own ([`Bodies::of`]).
+    pub bodies: Option<Bodies>,
+    /// Props, absent cameras, augmented poses; none by default.
+    pub scene: Scene,
 }
 
 /// Samples in runs of `len` consecutive frames at `fps`: sample `i` is frame `i % len`
@@ -132,6 +201,8 @@ impl Default for SampleConfig {
             placement_radius: 1.0,
             combine: FrontOptions::default().combine,
             sequence: None,
+            bodies: None,
+            scene: Scene::default(),
         }
     }
 }
@@ -164,6 +235,12 @@ pub struct Sample {
     pub faults: Vec<u16>,
     /// The rendered (faulty) mattes, kept only when asked (previews).
     pub mattes: Option<Vec<Vec<f32>>>,
+    /// Per camera, whether it was absent this frame (its matte rendered but not used).
+    pub absent: Vec<bool>,
+    /// The props in the scene.
+    pub props: Vec<crate::props::PropKind>,
+    /// Whether the pose is an augmented one.
+    pub augmented: bool,
 }
 
 /// A clip's motion, prepared: every frame centred horizontally on its pelvis and
@@ -176,6 +253,8 @@ pub struct PreparedClip {
     pub frames: Vec<Pose>,
     /// Frames per second of the source (0 when unknown: one frame).
     pub fps: f64,
+    /// What the retargeting assumed for a degenerate skeleton ([`Motion26::warnings`]).
+    pub warnings: Vec<String>,
 }
 
 impl PreparedClip {
@@ -207,6 +286,7 @@ impl PreparedClip {
             clip,
             frames,
             fps: motion.fps(),
+            warnings: motion.warnings.clone(),
         })
     }
 }
@@ -232,6 +312,7 @@ pub struct Scratch {
     front: FrontEnd,
     mattes: Vec<Vec<f32>>,
     fault_scratch: Vec<f32>,
+    prop_scratch: Vec<f32>,
 }
 
 impl Generator {
@@ -273,7 +354,10 @@ impl Generator {
                 weights.push((ci as u32, f as u32));
             }
         }
-        let subjects = subject::ids_for(split)
+        let subjects = config
+            .bodies
+            .unwrap_or(Bodies::of(split))
+            .ids()
             .into_iter()
             .map(Subject::new)
             .collect::<Result<Vec<_>>>()?;
@@ -334,6 +418,7 @@ impl Generator {
                 .map(|c| vec![0.0; c.width() as usize * c.height() as usize])
                 .collect(),
             fault_scratch: Vec::new(),
+            prop_scratch: Vec::new(),
         }
     }
 
@@ -361,6 +446,13 @@ impl Generator {
             (ci, fi, subject, yaw, r, a)
         };
         let (mut ci, mut fi, mut subject, mut yaw, mut r, mut a) = draw(&mut rng);
+        // The run this sample belongs to and its frame in it (itself alone without
+        // sequences): the scene's fixed draws come from the run's stream.
+        let (run, run_frame) = match self.config.sequence {
+            Some(q) => (index / q.len as u64, index % q.len as u64),
+            None => (index, 0),
+        };
+        let mut step = 0.0;
         if let Some(q) = self.config.sequence {
             // The sequence's own draw; the per-sample stream above still drives faults
             // and jitter. The start is moved back so the whole run fits in the clip.
@@ -368,7 +460,7 @@ impl Generator {
             let mut srng = rng_for(self.seed, &[self.split.id(), SEQUENCE_STREAM, seq]);
             (ci, fi, subject, yaw, r, a) = draw(&mut srng);
             let clip = &self.clips[ci as usize];
-            let step = if clip.fps > 0.0 {
+            step = if clip.fps > 0.0 {
                 clip.fps / q.fps
             } else {
                 0.0
@@ -382,8 +474,25 @@ impl Generator {
         let offset = Vector3::new(centre.x + r * a.cos(), centre.y + r * a.sin(), 0.0);
 
         // Pose in the world: the subject's proportions, turned by yaw, placed.
-        let src = self.clips[ci as usize].frames[fi as usize];
-        let pose = subject.apply(&src);
+        let mut src = self.clips[ci as usize].frames[fi as usize];
+        let mut augmented = false;
+        if self.config.scene.augment {
+            // The partner clip for the mix and every draw of the augmentation come from
+            // the run's stream: a run keeps one augmentation while its frames advance.
+            let mut arng = rng_for(self.seed, &[self.split.id(), AUGMENT_STREAM, run]);
+            let (c2, f2) = self.weights[arng.random_range(0..self.weights.len())];
+            let other = &self.clips[c2 as usize];
+            let f2 = (f2 as f64 + run_frame as f64 * step).round() as usize;
+            let partner = other.frames[f2.min(other.frames.len() - 1)];
+            if let Some(p) = crate::augment::augment(&mut arng, &src, &partner) {
+                src = p;
+                augmented = true;
+            }
+        }
+        let mut pose = subject.apply(&src);
+        if augmented {
+            crate::augment::floor(&mut pose);
+        }
         let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw as f64);
         let mut world: Pose = [[0.0; 3]; NUM_JOINTS];
         for (w, p) in world.iter_mut().zip(pose.iter()) {
@@ -391,6 +500,25 @@ impl Generator {
             *w = [q.x as f32, q.y as f32, q.z as f32];
         }
         let body = subject.body.pose(&world);
+        let props = if self.config.scene.props > 0 {
+            let mut prng = rng_for(self.seed, &[self.split.id(), PROPS_STREAM, run]);
+            crate::props::scatter(&mut prng, self.config.scene.props, [offset.x, offset.y])?
+        } else {
+            Vec::new()
+        };
+        let mut absent = vec![false; self.rig.len()];
+        if self.config.scene.absent_cameras > 0 {
+            let mut arng = rng_for(self.seed, &[self.split.id(), ABSENT_STREAM, index]);
+            let most =
+                (self.config.scene.absent_cameras as usize).min(self.rig.len().saturating_sub(3));
+            if most > 0 && arng.random::<f32>() < 0.5 {
+                let k = arng.random_range(1..=most);
+                while absent.iter().filter(|a| **a).count() < k {
+                    let n = absent.len();
+                    absent[arng.random_range(0..n)] = true;
+                }
+            }
+        }
 
         // Film it.
         let extremity_joints = [
@@ -404,6 +532,7 @@ impl Generator {
         for (k, cam) in self.rig.cameras().iter().enumerate() {
             let m = &mut scratch.mattes[k];
             body.silhouette(cam, &self.rays[k], m);
+            crate::props::film(&props, cam, &self.rays[k], m, &mut scratch.prop_scratch);
             let px = |j: Joint| {
                 let p = world[j as usize];
                 cam.project(&Point3::new(p[0] as f64, p[1] as f64, p[2] as f64))
@@ -444,7 +573,14 @@ impl Generator {
             .cameras()
             .iter()
             .zip(&scratch.mattes)
-            .map(|(c, m)| MatteView::f32(m, c.width(), c.height(), c.width() as usize))
+            .zip(&absent)
+            .map(|((c, m), gone)| {
+                if *gone {
+                    Ok(MatteView::absent())
+                } else {
+                    MatteView::f32(m, c.width(), c.height(), c.width() as usize)
+                }
+            })
             .collect::<pvhpose::Result<_>>()?;
         // Without the views that failed (a camera lit all over...), as the engine does.
         let views = scratch.front.screen(&views).into_owned();
@@ -493,6 +629,9 @@ impl Generator {
             located,
             faults: applied,
             mattes: keep_mattes.then(|| scratch.mattes.clone()),
+            absent,
+            props: props.iter().map(|p| p.kind).collect(),
+            augmented,
         })
     }
 }

@@ -4,9 +4,12 @@
 //!
 //! Subjects are made from their id alone (not from the run's seed): subject 3 is the
 //! same person in every split and every run. Ids 0..[`SEEN_SUBJECTS`] appear in train,
-//! validation and test-seen; ids from [`UNSEEN_BASE`] only in test-unseen.
+//! validation and test-seen; ids from [`UNSEEN_BASE`] only in test-unseen; ids from
+//! [`HARD_BASE`] (children from 5 to 10 years and large adults, every one a MakeHuman
+//! body whose own skeleton the motion is retargeted to) only in test-hard, unless the
+//! user names the bodies of a split ([`Bodies`]).
 
-use pvhpose::skeleton::{Joint, Pose, PARENTS};
+use pvhpose::skeleton::{Joint, Pose, NUM_JOINTS, PARENTS};
 use rand::RngExt;
 
 use crate::body::{BodyModel, CapsuleBody, PosedBody, PosedCapsules};
@@ -20,6 +23,12 @@ pub const SEEN_SUBJECTS: u32 = 12;
 pub const UNSEEN_SUBJECTS: u32 = 4;
 /// First held-out subject id.
 pub const UNSEEN_BASE: u32 = 1000;
+/// Number of test-hard subjects: [`HARD_CHILDREN`] children, then large adults.
+pub const HARD_SUBJECTS: u32 = 8;
+/// How many of the test-hard subjects are children.
+pub const HARD_CHILDREN: u32 = 5;
+/// First test-hard subject id.
+pub const HARD_BASE: u32 = 2000;
 /// Seed of the subject generator (fixed: subjects do not depend on a run's seed).
 const SUBJECT_SEED: u64 = 0x5EED_B0D1;
 
@@ -40,6 +49,9 @@ pub struct Subject {
     pub body: SubjectBody,
     /// The body's description, for the manifest.
     pub body_kind: String,
+    /// The body's own bone lengths (metres, per canonical joint from its parent), when the
+    /// motion is retargeted to its skeleton rather than scaled ([`Subject::apply`]).
+    pub bones: Option<[f32; NUM_JOINTS]>,
 }
 
 /// A subject's body, of either model.
@@ -109,6 +121,9 @@ impl Subject {
     /// Subject `id`, deterministic. Fails only if the embedded MakeHuman asset is
     /// unreadable.
     pub fn new(id: u32) -> crate::Result<Subject> {
+        if (HARD_BASE..HARD_BASE + HARD_SUBJECTS).contains(&id) {
+            return Subject::hard(id);
+        }
         let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
         let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
         let stature = u(0.88, 1.12);
@@ -122,6 +137,7 @@ impl Subject {
                 muscle: u(0.2, 0.85),
                 height: u(0.3, 0.7),
                 proportions: u(0.3, 0.8),
+                youth: 0.0,
             };
             let kind = format!(
                 "makehuman gender {:.2} age {:.2} weight {:.2} muscle {:.2} height {:.2} proportions {:.2}",
@@ -150,13 +166,78 @@ impl Subject {
             shoulders,
             body,
             body_kind,
+            bones: None,
+        })
+    }
+
+    /// A test-hard subject: a child of 5 to 10 years (MakeHuman youth 1 to 1.5) or a
+    /// large adult (weight 0.85 to 1, height 0.55 to 0.75: about 1.75 to 2 m), with the
+    /// body's own bone lengths.
+    fn hard(id: u32) -> crate::Result<Subject> {
+        let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
+        let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
+        let child = id - HARD_BASE < HARD_CHILDREN;
+        let shape = if child {
+            Shape {
+                gender: u(0.0, 1.0),
+                age: 0.0,
+                weight: u(0.3, 0.8),
+                muscle: u(0.3, 0.7),
+                height: u(0.3, 0.7),
+                proportions: u(0.3, 0.8),
+                youth: u(1.0, 1.5),
+            }
+        } else {
+            Shape {
+                gender: u(0.0, 1.0),
+                age: u(0.0, 0.6),
+                weight: u(0.85, 1.0),
+                muscle: u(0.3, 0.9),
+                height: u(0.55, 0.75),
+                proportions: u(0.3, 0.8),
+                youth: 0.0,
+            }
+        };
+        let body = MakeHumanBody::new(shape)?;
+        let rest = body.rest_pose();
+        let mut bones = [0f32; NUM_JOINTS];
+        for (j, b) in bones.iter_mut().enumerate() {
+            if let Some(p) = PARENTS[j] {
+                *b = (0..3)
+                    .map(|a| (rest[j][a] - rest[p][a]).powi(2))
+                    .sum::<f32>()
+                    .sqrt();
+            }
+        }
+        let body_kind = format!(
+            "makehuman {} ({:.1} years, {:.2} m) gender {:.2} weight {:.2} muscle {:.2} height {:.2} proportions {:.2}, own skeleton",
+            if child { "child" } else { "large adult" },
+            shape.years(),
+            body.height(),
+            shape.gender,
+            shape.weight,
+            shape.muscle,
+            shape.height,
+            shape.proportions
+        );
+        Ok(Subject {
+            id,
+            stature: 1.0,
+            limb_ratio: 1.0,
+            shoulders: 1.0,
+            body: SubjectBody::Mesh(Box::new(body)),
+            body_kind,
+            bones: Some(bones),
         })
     }
 
     /// Apply the subject's proportions to a pose: every bone vector is scaled (limbs by
     /// `stature * limb_ratio`, clavicles by `stature * shoulders`, the rest by
-    /// `stature`) outwards from the pelvis, then the body is moved vertically so that
-    /// its lowest foot joint stays where the source's was (feet stay on the floor).
+    /// `stature`) outwards from the pelvis, or, for a subject with its own skeleton
+    /// ([`Subject::bones`]), given that bone's length along the source bone's direction
+    /// (a child's larger head and shorter legs, not a scaled adult); then the body is
+    /// moved vertically so that its lowest foot joint stays where the source's was (feet
+    /// stay on the floor).
     pub fn apply(&self, pose: &Pose) -> Pose {
         let mut out = *pose;
         let lowest = |p: &Pose| {
@@ -167,7 +248,20 @@ impl Subject {
         };
         for j in 1..pose.len() {
             let Some(parent) = PARENTS[j] else { continue };
-            let s = self.bone_scale(j) as f32;
+            let s = match &self.bones {
+                Some(b) => {
+                    let len = (0..3)
+                        .map(|a| (pose[j][a] - pose[parent][a]).powi(2))
+                        .sum::<f32>()
+                        .sqrt();
+                    if len > 1e-6 {
+                        b[j] / len
+                    } else {
+                        0.0
+                    }
+                }
+                None => self.bone_scale(j) as f32,
+            };
             for a in 0..3 {
                 out[j][a] = out[parent][a] + (pose[j][a] - pose[parent][a]) * s;
             }
@@ -195,12 +289,56 @@ impl Subject {
     }
 }
 
-/// The subject ids a split draws from.
-pub fn ids_for(split: Split) -> Vec<u32> {
-    match split {
-        Split::TestUnseen => (UNSEEN_BASE..UNSEEN_BASE + UNSEEN_SUBJECTS).collect(),
-        _ => (0..SEEN_SUBJECTS).collect(),
+/// Which bodies a split's samples are made with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Bodies {
+    /// The training subjects (train, validation, test-seen).
+    Seen,
+    /// The held-out adults (test-unseen).
+    Unseen,
+    /// Children and large adults with their own skeletons (test-hard).
+    Hard,
+}
+
+impl Bodies {
+    /// The bodies `split` uses unless told otherwise.
+    pub fn of(split: Split) -> Bodies {
+        match split {
+            Split::TestUnseen => Bodies::Unseen,
+            Split::TestHard => Bodies::Hard,
+            Split::Train | Split::Validation | Split::TestSeen => Bodies::Seen,
+        }
     }
+
+    /// The subject ids.
+    pub fn ids(self) -> Vec<u32> {
+        match self {
+            Bodies::Seen => (0..SEEN_SUBJECTS).collect(),
+            Bodies::Unseen => (UNSEEN_BASE..UNSEEN_BASE + UNSEEN_SUBJECTS).collect(),
+            Bodies::Hard => (HARD_BASE..HARD_BASE + HARD_SUBJECTS).collect(),
+        }
+    }
+}
+
+impl std::str::FromStr for Bodies {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> crate::Result<Bodies> {
+        match s {
+            "seen" => Ok(Bodies::Seen),
+            "unseen" => Ok(Bodies::Unseen),
+            "hard" => Ok(Bodies::Hard),
+            _ => Err(crate::Error::arg(
+                "bodies",
+                format!("`{s}`; expected seen, unseen or hard"),
+            )),
+        }
+    }
+}
+
+/// The subject ids a split draws from ([`Bodies::of`]).
+pub fn ids_for(split: Split) -> Vec<u32> {
+    Bodies::of(split).ids()
 }
 
 #[cfg(test)]

@@ -311,13 +311,12 @@ fn skeleton_lacking_a_needed_joint() {
     // CMU MotionBuilder: either finger name will do; neither is an error naming both.
     let path = repo_mocap().join("cmu_fairmotion_01_01_60f.bvh");
     let t = std::fs::read_to_string(&path).expect("fixture");
+    // Without fingers the hand is assumed along the forearm, with a warning naming both.
     let bvh = Bvh::parse(&t.replace("JOINT RFingers", "JOINT RFinger")).expect("valid");
-    let e = BvhRetarget::new(&bvh).expect_err("no RFingers").to_string();
-    assert!(
-        e.contains(
-            "has no joint `RFingers` or `RightHandIndex1`, needed for canonical joint `r_hand_tip`"
-        ),
-        "{e}"
+    let rt = BvhRetarget::new(&bvh).expect("retargets without fingers");
+    assert_eq!(
+        rt.warnings(),
+        ["<memory>: no `RFingers` or `RightHandIndex1`: `r_hand_tip` assumed straight along the forearm"]
     );
     // Not a known skeleton at all.
     let bvh = Bvh::parse(&handcheck_text()).expect("parse");

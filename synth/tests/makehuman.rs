@@ -177,6 +177,258 @@ fn shape_extremes_differ_sensibly() {
     .is_err());
 }
 
+/// Rest height, the sums of z and of |v|^2 over the rest vertices, and a few rest
+/// joints (HeadTop, Neck, Pelvis, LWrist, RKnee, LAnkle) of three adult shapes, as the
+/// asset before the child and baby targets (young and old only) gave them.
+#[allow(clippy::type_complexity)]
+const ADULTS_BEFORE_CHILDREN: [(Shape, f64, f64, f64, [[f32; 3]; 6]); 3] = [
+    (
+        Shape {
+            gender: 0.5,
+            age: 0.0,
+            weight: 0.5,
+            muscle: 0.5,
+            height: 0.5,
+            proportions: 0.5,
+            youth: 0.0,
+        },
+        1.6594100019865436,
+        13189.66440509674,
+        18059.005757590887,
+        [
+            [0.0, -0.032449998, 1.6626151],
+            [0.0, -0.0001599995, 1.413755],
+            [0.0, 0.0, 0.86564505],
+            [0.45333502, -0.17836, 1.0150613],
+            [-0.142465, -0.032429997, 0.47474754],
+            [0.18057, -0.017745, 0.06914502],
+        ],
+    ),
+    (
+        Shape {
+            gender: 1.0,
+            age: 0.6,
+            weight: 0.9,
+            muscle: 0.2,
+            height: 0.8,
+            proportions: 0.1,
+            youth: 0.0,
+        },
+        2.1454799761268077,
+        17382.948543457365,
+        30972.679016904836,
+        [
+            [0.0, -0.039245997, 2.1523051],
+            [0.0, -0.008285999, 1.863715],
+            [0.0, 0.0, 1.148633],
+            [0.564065, -0.249876, 1.3547913],
+            [-0.177415, -0.028145997, 0.6002675],
+            [0.21572, 0.009509, 0.087685004],
+        ],
+    ),
+    (
+        Shape {
+            gender: 0.0,
+            age: 1.0,
+            weight: 0.1,
+            muscle: 0.9,
+            height: 0.2,
+            proportions: 0.9,
+            youth: 0.0,
+        },
+        1.3636199785323697,
+        10742.794767113845,
+        12079.184655978883,
+        [
+            [0.0, -0.049129996, 1.3686451],
+            [0.0, -0.027849998, 1.136255],
+            [0.0, 0.0, 0.693705],
+            [0.379965, -0.17892, 0.82699126],
+            [-0.116155, -0.025549999, 0.4439075],
+            [0.17414, 0.0022650005, 0.070504986],
+        ],
+    ),
+];
+
+#[test]
+fn adult_shapes_are_unchanged_by_the_child_targets() {
+    use Joint::*;
+    for (shape, height, sum_z, sum_sq, joints) in ADULTS_BEFORE_CHILDREN {
+        let b = body(shape);
+        let m = b.rest_mesh();
+        let sz: f64 = m.vertices().iter().map(|v| v.z).sum();
+        let s2: f64 = m.vertices().iter().map(|v| v.coords.norm_squared()).sum();
+        assert!(
+            (b.height() - height).abs() < 1e-6,
+            "{shape:?}: {}",
+            b.height()
+        );
+        assert!((sz - sum_z).abs() < 1e-6, "{shape:?}: sum z {sz}");
+        assert!((s2 - sum_sq).abs() < 1e-6, "{shape:?}: sum |v|^2 {s2}");
+        let p = b.rest_pose();
+        for (j, want) in [HeadTop, Neck, Pelvis, LWrist, RKnee, LAnkle]
+            .iter()
+            .zip(joints)
+        {
+            let got = p[*j as usize];
+            let d = (0..3).map(|k| (got[k] - want[k]).abs()).fold(0.0, f32::max);
+            assert!(d < 1e-6, "{shape:?}: {j:?} {got:?}, was {want:?}");
+        }
+    }
+    assert_eq!(ADULTS_BEFORE_CHILDREN[0].0, Shape::default());
+}
+
+/// Stature, head (HeadTop to Neck) over stature, and leg (hip to knee to ankle) over
+/// stature.
+fn proportions(b: &MakeHumanBody) -> (f64, f64, f64) {
+    use Joint::*;
+    let p = b.rest_pose();
+    let d = |a: Joint, z: Joint| (joint(&p, a) - joint(&p, z)).norm();
+    let h = b.height();
+    (
+        h,
+        d(HeadTop, Neck) / h,
+        (d(LHip, LKnee) + d(LKnee, LAnkle)) / h,
+    )
+}
+
+#[test]
+fn children_are_shorter_with_larger_heads_and_shorter_legs() {
+    let youth = |y: f64| Shape {
+        youth: y,
+        ..Shape::default()
+    };
+    let adult = body(Shape::default());
+    let child = body(youth(1.0));
+    let small = body(youth(1.5));
+    let baby = body(youth(2.0));
+    let mut rows = Vec::new();
+    for (name, b) in [
+        ("adult", &adult),
+        ("youth 0.5", &body(youth(0.5))),
+        ("child (youth 1)", &child),
+        ("youth 1.5", &small),
+        ("baby (youth 2)", &baby),
+    ] {
+        let (h, head, leg) = proportions(b);
+        println!(
+            "{name} ({:.1} years): {h:.3} m, head/height {head:.3}, legs/height {leg:.3}, \
+             {:.1} l",
+            b.shape().years(),
+            b.rest_mesh().volume() * 1e3
+        );
+        rows.push((h, head, leg));
+        // A sound body: closed, standing on the floor, posable.
+        let m = b.rest_mesh();
+        assert!(is_closed(m.triangles()), "{name}");
+        assert!(m.volume() > 0.003, "{name}: {} m^3", m.volume());
+        assert!(m.bounds().min[2].abs() < 1e-9, "{name}");
+        let p = b.rest_pose();
+        let z = |j| joint(&p, j).z;
+        use Joint::*;
+        assert!(z(LAnkle) < z(LKnee) && z(LKnee) < z(LHip) && z(Pelvis) < z(Chest));
+        assert!(z(Chest) < z(Neck) && z(Neck) < z(Head) && z(Head) < z(HeadTop));
+        let d = max_distance(&b.pose(&p), &m);
+        assert!(d < 1e-3, "{name}: rest pose {d} m off the rest mesh");
+    }
+    let [(ha, head_a, leg_a), _, (hc, head_c, leg_c), (hs, head_s, leg_s), (hb, head_b, leg_b)] =
+        rows[..]
+    else {
+        unreachable!()
+    };
+    // MakeHuman's 10-year-old (gender 0.5) is about 1.31 m, its 1-year-old 0.60 m.
+    assert!((1.2..1.45).contains(&hc), "child {hc} m");
+    assert!(hc < ha - 0.25, "child {hc} m, adult {ha} m");
+    assert!(
+        (0.85..1.1).contains(&hs) && hs < hc - 0.2,
+        "youth 1.5: {hs} m"
+    );
+    assert!((0.5..0.75).contains(&hb) && hb < hs - 0.2, "baby: {hb} m");
+    // The head takes a larger share of the stature the younger the body ...
+    assert!(head_c > head_a && head_s > head_c + 0.01 && head_b > head_s + 0.02);
+    // ... and the legs a smaller one (barely so at 10 years, as in people).
+    assert!(leg_c < leg_a && leg_s < leg_a - 0.02 && leg_b < leg_s - 0.03);
+    // Youth replaces age; 0 is the adult itself, and youth blends continuously from it.
+    let aged_child = body(Shape {
+        age: 0.8,
+        ..youth(1.0)
+    });
+    assert_eq!(
+        max_distance(&aged_child.rest_mesh(), &child.rest_mesh()),
+        0.0
+    );
+    let barely = body(youth(1e-9));
+    assert!(max_distance(&barely.rest_mesh(), &adult.rest_mesh()) < 1e-6);
+    // MakeHuman has no baby proportions targets: a baby's proportions change nothing.
+    let ideal = body(Shape {
+        proportions: 1.0,
+        ..youth(2.0)
+    });
+    assert_eq!(max_distance(&ideal.rest_mesh(), &baby.rest_mesh()), 0.0);
+    // Children still take the other parameters.
+    let heavy = body(Shape {
+        weight: 1.0,
+        ..youth(1.0)
+    });
+    let (vh, vc) = (heavy.rest_mesh().volume(), child.rest_mesh().volume());
+    println!("child weight 1: {:.1} l vs {:.1} l", vh * 1e3, vc * 1e3);
+    assert!(vh > 1.05 * vc, "{vh} vs {vc}");
+}
+
+#[test]
+fn years_follow_makehuman_age_anchors() {
+    let at = |age: f64, youth: f64| {
+        Shape {
+            age,
+            youth,
+            ..Shape::default()
+        }
+        .years()
+    };
+    for (age, youth, want) in [
+        (0.0, 0.0, 25.0),
+        (1.0, 0.0, 90.0),
+        (0.5, 0.0, 57.5),
+        (0.0, 0.5, 17.5),
+        (0.9, 0.5, 17.5),
+        (0.0, 1.0, 10.0),
+        (0.0, 1.5, 5.5),
+        (0.0, 2.0, 1.0),
+    ] {
+        let got = at(age, youth);
+        assert!((got - want).abs() < 1e-12, "age {age} youth {youth}: {got}");
+    }
+}
+
+#[test]
+fn youth_out_of_range_is_refused() {
+    for y in [-0.1, 2.1, f64::NAN, f64::INFINITY] {
+        let shape = Shape {
+            youth: y,
+            ..Shape::default()
+        };
+        let err = MakeHumanBody::new(shape).unwrap_err().to_string();
+        assert!(
+            err.contains("shape.youth") && err.contains("[0, 2]"),
+            "youth {y}: {err}"
+        );
+        assert!(shape.validate().is_err());
+    }
+    for y in [0.0, 1.0, 2.0] {
+        let shape = Shape {
+            youth: y,
+            ..Shape::default()
+        };
+        shape.validate().unwrap();
+    }
+    // Serialised shapes from before youth existed read as adults.
+    let old: Shape = serde_json::from_str(
+        r#"{"gender":0.5,"age":0.0,"weight":0.5,"muscle":0.5,"height":0.5,"proportions":0.5}"#,
+    )
+    .unwrap();
+    assert_eq!(old, Shape::default());
+}
+
 #[test]
 fn rest_pose_reproduces_the_rest_mesh() {
     for shape in [
@@ -188,6 +440,7 @@ fn rest_pose_reproduces_the_rest_mesh() {
             age: 0.6,
             height: 0.8,
             proportions: 0.1,
+            youth: 0.0,
         },
     ] {
         let b = body(shape);

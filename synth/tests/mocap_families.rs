@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use common::{check_motion, repo_mocap, shared_mocap};
+use pvhpose::skeleton::Joint;
 use pvhpose_synth::bvh::{Bvh, Units};
 use pvhpose_synth::retarget::{
     guess_units, retarget_bvh, retarget_deepmimic, BvhRetarget, DeepMimicCharacter,
@@ -18,7 +19,7 @@ use pvhpose_synth::retarget::{
 /// The units of each source, by file name (see tests/data/mocap/CREDITS.md).
 fn units_for(path: &Path) -> Units {
     let s = path.to_string_lossy();
-    if s.contains("bandai") {
+    if s.contains("bandai") || s.contains("iclone") || s.contains("martial") {
         Units::Centimetres
     } else if s.contains("salsa") {
         // The salsa_beemsoft files hold the Daz skeleton in centimetres divided by 128.
@@ -34,7 +35,9 @@ fn expected_family(path: &Path) -> Family {
     let s = path.to_string_lossy();
     if s.contains("bandai") {
         Family::Bandai
-    } else if s.contains("pirouette") || s.contains("salsa") {
+    } else if s.contains("iclone") {
+        Family::CcBase
+    } else if s.contains("pirouette") || s.contains("salsa") || s.contains("martial") {
         Family::Daz
     } else if s.contains("131_0") || s.contains("94_01") {
         Family::Cmu3dsMax
@@ -71,12 +74,35 @@ fn check_bvh(path: &Path) -> Result<(Motion26, String), String> {
     if guessed != units {
         return Err(format!("guess_units says {guessed:?}, expected {units:?}"));
     }
-    let m = retarget_bvh(&bvh, units).map_err(|e| e.to_string())?;
+    let mut m = retarget_bvh(&bvh, units).map_err(|e| e.to_string())?;
     if m.len() != bvh.num_frames() {
         return Err(format!("{} poses for {} frames", m.len(), bvh.num_frames()));
     }
+    if !m.warnings.is_empty() {
+        return Err(format!("unexpected warnings: {:?}", m.warnings));
+    }
+    let s = path.to_string_lossy();
+    if s.contains("iclone") || s.contains("martial") {
+        floor(&mut m);
+    }
     let st = check_motion(&m, stand_range(path))?;
     Ok((m, format!("{st:.3?}")))
+}
+
+/// These files put the floor where their export did (the iClone root at the hip, the
+/// karate figure's feet at -0.2 m); the data engine floors every clip itself
+/// (`PreparedClip`), so the floor check is made on the floored clip.
+fn floor(m: &mut Motion26) {
+    let floor = m
+        .frames
+        .iter()
+        .flat_map(|p| {
+            [Joint::LToe, Joint::RToe, Joint::LAnkle, Joint::RAnkle].map(|j| p[j as usize][2])
+        })
+        .fold(f32::INFINITY, f32::min);
+    for j in m.frames.iter_mut().flatten() {
+        j[2] -= floor;
+    }
 }
 
 fn check_deepmimic(ch: &DeepMimicCharacter, path: &Path) -> Result<String, String> {
@@ -106,8 +132,9 @@ fn repo_copies_every_family() {
     let dir = repo_mocap();
     let mut bvhs = Vec::new();
     files_with_ext(&dir, "bvh", &mut bvhs);
+    files_with_ext(&dir.join("../mocap-extra"), "bvh", &mut bvhs);
     bvhs.retain(|p| !p.ends_with("handcheck.bvh"));
-    assert!(bvhs.len() >= 7, "fixtures missing in {}", dir.display());
+    assert!(bvhs.len() >= 9, "fixtures missing in {}", dir.display());
     let mut families = std::collections::HashSet::new();
     for p in &bvhs {
         match check_bvh(p) {
@@ -173,6 +200,72 @@ fn shared_every_file() {
         "only {} DeepMimic clips found",
         jsons.len()
     );
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// The karate clips (Daz naming, 120 fps) and the iClone re-export of CMU subjects 1-7
+/// (`CC_Base_*`, frame 0 an added T-pose): every file read, its family detected from the
+/// skeleton, its units guessed, and the motion checked like every other family's.
+#[test]
+fn shared_extra_every_file() {
+    let dir = common::shared_mocap_extra();
+    if !dir.is_dir() {
+        println!("note: {} is absent; skipped", dir.display());
+        return;
+    }
+    let mut bvhs = Vec::new();
+    files_with_ext(&dir, "bvh", &mut bvhs);
+    bvhs.retain(|p| !p.ends_with("standard.bvh"));
+    let mut failures = Vec::new();
+    let mut frames = 0usize;
+    for p in &bvhs {
+        let s = p.to_string_lossy();
+        let want = if s.contains("martial") {
+            Family::Daz
+        } else {
+            Family::CcBase
+        };
+        let run = || -> Result<usize, String> {
+            let bvh = Bvh::from_path(p).map_err(|e| e.to_string())?;
+            let rt = BvhRetarget::new(&bvh).map_err(|e| e.to_string())?;
+            if rt.family() != want {
+                return Err(format!("detected {:?}, expected {want:?}", rt.family()));
+            }
+            let units = guess_units(&bvh).map_err(|e| e.to_string())?;
+            if units != Units::Centimetres {
+                return Err(format!("guess_units says {units:?}, expected centimetres"));
+            }
+            let mut m = retarget_bvh(&bvh, units).map_err(|e| e.to_string())?;
+            // These files put the floor where their export did (the iClone root at the
+            // hip, the karate figure's feet at -0.2 m); the data engine floors every
+            // clip itself (PreparedClip), so the floor check is made on the floored clip.
+            let floor = m
+                .frames
+                .iter()
+                .flat_map(|p| {
+                    [Joint::LToe, Joint::RToe, Joint::LAnkle, Joint::RAnkle]
+                        .map(|j| p[j as usize][2])
+                })
+                .fold(f32::INFINITY, f32::min);
+            for j in m.frames.iter_mut().flatten() {
+                j[2] -= floor;
+            }
+            let st = check_motion(&m, (1.3, 2.1))?;
+            println!("{}: {st:.3?}", p.display());
+            Ok(m.len())
+        };
+        match run() {
+            Ok(n) => frames += n,
+            Err(e) => failures.push(format!("{}: {e}", p.display())),
+        }
+    }
+    println!("mocap-extra: {} files, {frames} frames", bvhs.len());
+    assert!(bvhs.len() >= 60, "only {} BVH files", bvhs.len());
     assert!(
         failures.is_empty(),
         "{} failures:\n{}",

@@ -23,7 +23,7 @@ fn tmp(name: &str) -> PathBuf {
 
 fn options(out: &Path, split: Split, seed: u64) -> DatasetOptions {
     DatasetOptions {
-        mocap: mocap(),
+        sources: library::Sources::one(&mocap()),
         rig: "ring8".into(),
         split,
         frames: 12,
@@ -45,7 +45,7 @@ fn repository_clips_cover_every_split_but_validation() {
         "the tired walk and CMU subject 94"
     );
     for c in &clips {
-        library::load(&mocap(), c).unwrap();
+        library::load(c).unwrap();
     }
 }
 
@@ -184,7 +184,7 @@ fn bad_input_fails_cleanly() {
     )
     .unwrap();
     let mut o = options(&out, Split::Train, 1);
-    o.mocap = lib.clone();
+    o.sources = library::Sources::one(&lib);
     let e = dataset::generate(&o, &|_, _| {}).unwrap_err();
     assert!(
         e.to_string().contains("bandai1_walk_normal_001_60f.bvh"),
@@ -225,7 +225,7 @@ fn bad_input_fails_cleanly() {
     assert!(e.to_string().starts_with("invalid `jitter`: NaN"), "{e}");
     // A split with no clips in the library.
     let mut o = options(&out, Split::Validation, 1);
-    o.mocap = mocap();
+    o.sources = library::Sources::one(&mocap());
     let e = dataset::generate(&o, &|_, _| {}).unwrap_err();
     assert!(
         e.to_string()

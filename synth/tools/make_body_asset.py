@@ -27,15 +27,21 @@ What is derived
   `head-2` (the crown: 3 mm above the highest skin vertex on the default body) and
   `l-finger-3-4` (the middle fingertip, on the skin).
 * Targets (MakeHuman's macro targets), each as a per-vertex delta quantised to
-  0.1 mm (int16) and the matching delta of every point:
-    race-{female,male}-{young,old}: the mean of the african/asian/caucasian targets
+  0.1 mm (int16) and the matching delta of every point, for every gender and each of
+  MakeHuman's four age anchors {age} = baby (1 year), child (10 years), young (25
+  years), old (90 years):
+    race-{female,male}-{age}: the mean of the african/asian/caucasian targets
         (MakeHuman's default race mix, 1/3 each);
-    universal-{gender}-{young,old}-{min,average,max}muscle-{min,average,max}weight
-        (all 36 combinations; the average/average ones are empty in MakeHuman);
-    height-{gender}-{young,old}-{min,max}height and
-    proportions-{gender}-{young,old}-{ideal,uncommon}proportions: the
+    universal-{gender}-{age}-{min,average,max}muscle-{min,average,max}weight
+        (all 72 combinations; the average/average ones are empty in MakeHuman);
+    height-{gender}-{age}-{min,max}height and
+    proportions-{gender}-{age}-{ideal,uncommon}proportions: the
         averagemuscle-averageweight variants only (MakeHuman keeps one per muscle x
         weight too, but they differ from the average one by 0.35 mm on average).
+  A file MakeHuman does not ship is skipped (and listed on the console): MakeHuman
+  has no baby proportions targets (`proportions/{gender}-baby-*`), so the asset has
+  no `proportions-{gender}-baby-*` and a baby's shape ignores proportions, as in
+  MakeHuman. Every other combination above is shipped; 108 targets in all.
 
 Binary layout of body.bin (all little-endian; str = u8 length + UTF-8 bytes)
 -----------------------------------------------------------------------------
@@ -165,26 +171,43 @@ def main():
     point_defs.append(("neck-mid", list(neck_mid)))
 
     # Targets, in MakeHuman decimetres, y up (converted at write time).
-    genders, ages = ("female", "male"), ("young", "old")
+    genders, ages = ("female", "male"), ("young", "old", "child", "baby")
     muscles = ("minmuscle", "averagemuscle", "maxmuscle")
     wts = ("minweight", "averageweight", "maxweight")
     targets = []  # (name, {vertex: delta})
+    skipped = []  # source files MakeHuman does not ship
+
+    def shipped(path):
+        if os.path.exists(path):
+            return True
+        skipped.append(os.path.relpath(path, tdir))
+        return False
+
     for g, a in itertools.product(genders, ages):
+        races = [os.path.join(tdir, f"{r}-{g}-{a}.target.gz") for r in ("african", "asian", "caucasian")]
+        if not all([shipped(p) for p in races]):
+            continue
         acc = {}
-        for race in ("african", "asian", "caucasian"):
-            for i, d in read_target(os.path.join(tdir, f"{race}-{g}-{a}.target.gz")).items():
+        for path in races:
+            for i, d in read_target(path).items():
                 s = acc.get(i, (0.0, 0.0, 0.0))
                 acc[i] = (s[0] + d[0] / 3, s[1] + d[1] / 3, s[2] + d[2] / 3)
         targets.append((f"race-{g}-{a}", acc))
     for g, a, m, w in itertools.product(genders, ages, muscles, wts):
         name = f"universal-{g}-{a}-{m}-{w}"
-        targets.append((name, read_target(os.path.join(tdir, name + ".target.gz"))))
+        path = os.path.join(tdir, name + ".target.gz")
+        if shipped(path):
+            targets.append((name, read_target(path)))
     for g, a, h in itertools.product(genders, ages, ("minheight", "maxheight")):
         path = os.path.join(tdir, "height", f"{g}-{a}-averagemuscle-averageweight-{h}.target.gz")
-        targets.append((f"height-{g}-{a}-{h}", read_target(path)))
+        if shipped(path):
+            targets.append((f"height-{g}-{a}-{h}", read_target(path)))
     for g, a, p in itertools.product(genders, ages, ("idealproportions", "uncommonproportions")):
         path = os.path.join(tdir, "proportions", f"{g}-{a}-averagemuscle-averageweight-{p}.target.gz")
-        targets.append((f"proportions-{g}-{a}-{p}", read_target(path)))
+        if shipped(path):
+            targets.append((f"proportions-{g}-{a}-{p}", read_target(path)))
+    for path in skipped:
+        print(f"not shipped by MakeHuman, skipped: {path}")
 
     # MakeHuman's default human (base + the default race mix, gender 0.5, young), whose
     # joints rig.cmu_mb.json lists: a check of the joint model.

@@ -178,3 +178,11 @@ pub fn check_motion(m: &Motion26, stand_range: (f64, f64)) -> Result<Stats, Stri
     }
     Ok(stats)
 }
+
+/// The new motion of the shared data set, `shared/data/mocap-extra`: present or not.
+pub fn shared_mocap_extra() -> PathBuf {
+    PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../shared/data/mocap-extra"
+    ))
+}

@@ -1,0 +1,285 @@
+//! The hard cases: augmented poses and the checks that keep them human, props in the
+//! mattes, absent cameras, children and large adults, the test-hard split.
+
+use std::path::PathBuf;
+
+use pvhpose::skeleton::{Joint, Pose};
+use pvhpose_synth::augment::{self, Implausible};
+use pvhpose_synth::dataset::{self, load_sources};
+use pvhpose_synth::faults::FaultProfile;
+use pvhpose_synth::library::{Sources, Split};
+use pvhpose_synth::rigs;
+use pvhpose_synth::rng::rng_for;
+use pvhpose_synth::sample::{Generator, SampleConfig, Scene, SequenceConfig};
+use pvhpose_synth::subject::{Bodies, Subject, HARD_BASE, HARD_CHILDREN, HARD_SUBJECTS};
+
+fn data(p: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/data")
+        .join(p)
+}
+
+fn frames(split: Split) -> Vec<Pose> {
+    let s = Sources {
+        roots: vec![data("mocap"), data("mocap-extra")],
+        rules: Default::default(),
+    };
+    load_sources(&s, split)
+        .unwrap()
+        .clips
+        .into_iter()
+        .flat_map(|c| c.frames)
+        .collect()
+}
+
+fn j(p: &Pose, j: Joint) -> [f32; 3] {
+    p[j as usize]
+}
+
+#[test]
+fn real_frames_pass_the_plausibility_checks() {
+    let mut all = frames(Split::Train);
+    all.extend(frames(Split::TestUnseen));
+    all.extend(frames(Split::TestHard));
+    let failed: Vec<Implausible> = all
+        .iter()
+        .filter_map(|p| {
+            let mut q = *p;
+            augment::floor(&mut q);
+            augment::check(&q).err()
+        })
+        .collect();
+    println!(
+        "{} of {} real frames fail: {:?}",
+        failed.len(),
+        all.len(),
+        &failed[..failed.len().min(5)]
+    );
+    assert!(all.len() > 300);
+    assert!(
+        failed.len() * 50 < all.len(),
+        "{} of {} real frames judged implausible",
+        failed.len(),
+        all.len()
+    );
+}
+
+#[test]
+fn implausible_poses_are_rejected() {
+    let base = {
+        let mut p = frames(Split::TestUnseen)[10];
+        augment::floor(&mut p);
+        p
+    };
+    augment::check(&base).expect("a walking frame is plausible");
+
+    // Through the floor: the whole body lowered 10 cm.
+    let mut p = base;
+    p.iter_mut().for_each(|q| q[2] -= 0.1);
+    assert!(matches!(
+        augment::check(&p),
+        Err(Implausible::ThroughFloor { .. })
+    ));
+
+    // The left shin through the right one: the left knee and ankle moved onto the right
+    // leg's line.
+    let mut p = base;
+    p[Joint::LKnee as usize] = j(&base, Joint::RKnee);
+    p[Joint::LAnkle as usize] = j(&base, Joint::RAnkle);
+    p[Joint::LKnee as usize][1] += 0.01;
+    match augment::check(&p) {
+        Err(Implausible::Crossing { a, b, .. }) => {
+            assert!(a.contains("knee") || b.contains("knee"), "{a} {b}")
+        }
+        e => panic!("{e:?}"),
+    }
+
+    // A forearm through the trunk: the left wrist put beyond the trunk's axis, so that
+    // the forearm passes through the middle of the pelvis-to-neck line.
+    let mut p = base;
+    let (pelvis, neck, elbow) = (
+        j(&base, Joint::Pelvis),
+        j(&base, Joint::Neck),
+        j(&base, Joint::LElbow),
+    );
+    p[Joint::LWrist as usize] = [0, 1, 2].map(|k| pelvis[k] + neck[k] - elbow[k]);
+    assert!(
+        matches!(augment::check(&p), Err(Implausible::Crossing { .. })),
+        "{:?}",
+        augment::check(&p)
+    );
+
+    // A knee bent forwards: the shin swung to the front by 60 degrees about the knee's
+    // side axis.
+    let mut p = base;
+    let fwd = {
+        let l = j(&base, Joint::LHip);
+        let r = j(&base, Joint::RHip);
+        let across = nalgebra::Vector3::new(l[0] - r[0], l[1] - r[1], l[2] - r[2]);
+        across.cross(&nalgebra::Vector3::z()).normalize()
+    };
+    let knee = nalgebra::Vector3::from(j(&base, Joint::LKnee));
+    let hip = nalgebra::Vector3::from(j(&base, Joint::LHip));
+    let down = (knee - hip).normalize();
+    let shin = (down * 60f32.to_radians().cos() + fwd * 60f32.to_radians().sin()) * 0.42;
+    p[Joint::LAnkle as usize] = (knee + shin).into();
+    p[Joint::LToe as usize] = (knee + shin + fwd * 0.12).into();
+    augment::floor(&mut p);
+    assert!(
+        matches!(
+            augment::check(&p),
+            Err(Implausible::JointRange {
+                joint: "l_knee",
+                ..
+            })
+        ),
+        "{:?}",
+        augment::check(&p)
+    );
+    // The same swing backwards is a normal knee bend.
+    let mut q = base;
+    q[Joint::LAnkle as usize] = (knee + down * 0.42 * 60f32.to_radians().cos()
+        - fwd * 0.42 * 60f32.to_radians().sin())
+    .into();
+    q[Joint::LToe as usize] =
+        (nalgebra::Vector3::from(q[Joint::LAnkle as usize]) + fwd * 0.12).into();
+    augment::floor(&mut q);
+    assert_eq!(augment::check(&q), Ok(()));
+
+    let mut p = base;
+    p[3][0] = f32::NAN;
+    assert_eq!(augment::check(&p), Err(Implausible::NotFinite));
+}
+
+#[test]
+fn augmented_poses_are_plausible_and_differ() {
+    let all = frames(Split::Train);
+    let mut kept = 0;
+    let mut lying = 0;
+    for i in 0..200u64 {
+        let mut rng = rng_for(7, &[i]);
+        let (a, b) = (
+            &all[(i as usize * 37) % all.len()],
+            &all[(i as usize * 91) % all.len()],
+        );
+        if let Some(p) = augment::augment(&mut rng, a, b) {
+            augment::check(&p).expect("augment returns only plausible poses");
+            kept += 1;
+            let up = j(&p, Joint::Neck)[2] - j(&p, Joint::Pelvis)[2];
+            if up < 0.2 {
+                lying += 1;
+            }
+        }
+    }
+    println!("{kept} of 200 augmented, {lying} lying");
+    assert!(kept > 150, "{kept}");
+    assert!(lying > 5, "{lying} lying poses");
+}
+
+#[test]
+fn hard_subjects_are_children_and_large_adults_with_their_own_skeletons() {
+    let ids = Bodies::Hard.ids();
+    assert_eq!(ids.len(), HARD_SUBJECTS as usize);
+    let pose = frames(Split::TestUnseen)[5];
+    let leg = |p: &Pose| {
+        let d = |a: Joint, b: Joint| {
+            let (x, y) = (j(p, a), j(p, b));
+            ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2) + (x[2] - y[2]).powi(2)).sqrt()
+        };
+        d(Joint::LHip, Joint::LKnee) + d(Joint::LKnee, Joint::LAnkle)
+    };
+    let height =
+        |p: &Pose| j(p, Joint::HeadTop)[2] - j(p, Joint::LAnkle)[2].min(j(p, Joint::RAnkle)[2]);
+    for &id in &ids {
+        let s = Subject::new(id).unwrap();
+        let bones = s.bones.expect("own skeleton");
+        let posed = s.apply(&pose);
+        // The posed skeleton has the body's own bone lengths.
+        for (c, &len) in bones.iter().enumerate().skip(1) {
+            let p = pvhpose::skeleton::PARENTS[c].unwrap();
+            let d: f32 = (0..3)
+                .map(|a| (posed[c][a] - posed[p][a]).powi(2))
+                .sum::<f32>()
+                .sqrt();
+            assert!(
+                (d - len).abs() < 1e-4,
+                "subject {id} bone {c}: {d} vs {len}"
+            );
+        }
+        let child = id - HARD_BASE < HARD_CHILDREN;
+        println!(
+            "{id}: {} standing {:.2} m, leg {:.2}",
+            s.body_kind,
+            height(&posed),
+            leg(&posed)
+        );
+        if child {
+            assert!(s.body_kind.contains("child"));
+            assert!(height(&posed) < 1.45, "a child's stature");
+            assert!(leg(&posed) < 0.9 * leg(&pose), "a child's legs");
+        } else {
+            assert!(s.body_kind.contains("large adult"));
+            assert!(height(&posed) > 1.6, "a large adult's stature");
+        }
+    }
+}
+
+#[test]
+fn test_hard_samples_have_props_absent_cameras_and_stay_deterministic() {
+    let rig = rigs::preset("ring8").unwrap();
+    let sources = Sources {
+        roots: vec![data("mocap"), data("mocap-extra")],
+        rules: Default::default(),
+    };
+    let clips = load_sources(&sources, Split::TestHard).unwrap().clips;
+    let cfg = |scene: Scene| SampleConfig {
+        truth_res: vec![32],
+        faults: FaultProfile::none(),
+        sequence: Some(SequenceConfig { len: 4, fps: 30.0 }),
+        scene,
+        ..Default::default()
+    };
+    let make = |scene: Scene| {
+        let gen = Generator::new(&rig, clips.clone(), Split::TestHard, 3, cfg(scene)).unwrap();
+        dataset::make_range(&gen, 0..24, true).unwrap()
+    };
+    let hard = make(Scene::hard());
+    let again = make(Scene::hard());
+    assert!(hard == again, "same seed, same samples");
+    let bare = make(Scene {
+        augment: true,
+        ..Scene::default()
+    });
+    let mut with_props = 0;
+    let mut absent_frames = 0;
+    for (h, b) in hard.iter().zip(&bare) {
+        // The same person in the same pose: props and absent cameras have streams of
+        // their own.
+        assert_eq!(h.joints_world, b.joints_world);
+        assert!(h.subject >= HARD_BASE);
+        let absent = h.absent.iter().filter(|a| **a).count();
+        assert!(absent <= 2 && rig.len() - absent >= 3);
+        absent_frames += usize::from(absent > 0);
+        if !h.props.is_empty() {
+            with_props += 1;
+            // The props add foreground to some matte and take none away.
+            let (hm, bm) = (h.mattes.as_ref().unwrap(), b.mattes.as_ref().unwrap());
+            let extra: f32 = hm
+                .iter()
+                .flatten()
+                .zip(bm.iter().flatten())
+                .map(|(x, y)| {
+                    assert!(x >= y);
+                    x - y
+                })
+                .sum();
+            assert!(extra > 50.0, "props cover {extra} pixels");
+        }
+    }
+    println!("{with_props} of 24 frames with props, {absent_frames} with absent cameras");
+    assert!(with_props >= 4 && absent_frames >= 4);
+    // Props stay put during a run.
+    for run in hard.chunks(4) {
+        assert!(run.iter().all(|s| s.props == run[0].props));
+    }
+}
