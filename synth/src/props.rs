@@ -171,8 +171,10 @@ impl Prop {
     }
 }
 
-/// Up to `max` props (uniformly 0..=max of them) on a ring 0.7 to 1.3 m from `center`
-/// (x, y), none overlapping another; the kind drawn uniformly.
+/// Up to `max` props (uniformly 0..=max of them) around `center` (x, y, the subject's
+/// place), each with its near edge 1 to 1.5 m away (clear of the body: every frame is
+/// centred on the pelvis there, and a lying adult reaches about 1 m from it), none
+/// overlapping another; the kind drawn uniformly.
 pub fn scatter<R: rand::Rng>(rng: &mut R, max: u32, center: [f64; 2]) -> Result<Vec<Prop>> {
     let n = rng.random_range(0..=max);
     let mut out: Vec<(Prop, [f64; 2])> = Vec::new();
@@ -180,10 +182,22 @@ pub fn scatter<R: rand::Rng>(rng: &mut R, max: u32, center: [f64; 2]) -> Result<
         let kind = [PropKind::Box, PropKind::Ball, PropKind::Chair][rng.random_range(0..3)];
         for _ in 0..8 {
             let a = rng.random_range(0.0..std::f64::consts::TAU);
-            let d = rng.random_range(0.7..1.3);
-            let at = [center[0] + d * a.cos(), center[1] + d * a.sin()];
+            let gap = rng.random_range(1.0..1.5);
             let yaw = rng.random_range(0.0..std::f64::consts::TAU);
-            let p = Prop::new(kind, rng, at, yaw)?;
+            let p = Prop::new(kind, rng, [0.0, 0.0], yaw)?;
+            let d = gap + p.reach();
+            let at = [center[0] + d * a.cos(), center[1] + d * a.sin()];
+            let p = Prop {
+                kind,
+                mesh: crate::makehuman::PosedMesh::new(
+                    p.mesh
+                        .vertices()
+                        .iter()
+                        .map(|v| Point3::new(v.x + at[0], v.y + at[1], v.z))
+                        .collect(),
+                    p.mesh.triangles().to_vec().into(),
+                )?,
+            };
             let apart = out.iter().all(|(q, c)| {
                 ((c[0] - at[0]).powi(2) + (c[1] - at[1]).powi(2)).sqrt() > p.reach() + q.reach()
             });
