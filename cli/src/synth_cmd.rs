@@ -41,6 +41,10 @@ pub struct SynthArgs {
     /// Truth resolutions, comma-separated (64, 128).
     #[arg(long, default_value = "64", value_delimiter = ',')]
     truth: Vec<usize>,
+    /// Also write the native PVH (the hull of the same mattes at the output resolution,
+    /// the paper's reference volume) at these resolutions, comma-separated (64, 128).
+    #[arg(long, value_delimiter = ',')]
+    native: Vec<usize>,
     /// Samples per shard.
     #[arg(long, default_value_t = 256)]
     shard_size: usize,
@@ -80,6 +84,7 @@ pub fn run(a: SynthArgs) -> CliResult {
             .matte_scale
             .unwrap_or_else(|| rigs::default_matte_scale(&a.rig)),
         truth_res: a.truth.clone(),
+        native_res: a.native.clone(),
         faults,
         combine: a.combine,
         sequence: a.sequence.map(|len| SequenceConfig { len, fps: a.fps }),

@@ -129,6 +129,7 @@ pub fn generate(
             si,
             &samples,
             &opts.config.truth_res,
+            &opts.config.native_res,
         )?);
         done = end;
         progress(done, total);
@@ -173,6 +174,7 @@ fn write_manifest(
         "rig": { "preset": opts.rig, "calibration": rig_json, "rendered_at_scale": cfg.matte_scale },
         "input_res": cfg.input_res,
         "truth_res": cfg.truth_res,
+        "native_res": cfg.native_res,
         "edge_m": cfg.edge,
         "box": "centred where the SDK's subject finder (pvhpose::locate, refined) puts the person: occupancy centroid across the up axis, middle of the hull's extent along it; on the body's bounds when not located; plus uniform jitter",
         "jitter_m": cfg.jitter,

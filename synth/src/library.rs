@@ -16,6 +16,19 @@
 //! | CMU | 01_01, 05_20, 60_01, 131_01, 131_02, pirouette | - | 60_05, 131_03 | actors 61 and 94 |
 //! | DeepMimic | the rest | `jog` | - | `dance_b`, `spinkick`, `zombie_walk` |
 //!
+//! and the new motion (`shared/data/mocap-extra`), whose held-out clips go to the third
+//! test split, `test-hard` (with children and large adults, augmented poses, props and
+//! absent cameras: [`crate::sample::Scene::hard`], [`crate::subject::Bodies::Hard`]):
+//!
+//! | dataset | train | validation | test-hard |
+//! |---|---|---|---|
+//! | CMU karate (`cmu_martial_acrnn`, subject 135) | takes 3-7 | take 8 | takes 9, 10 |
+//! | CMU iClone (`cmu_iclone_s01-07`, subjects 1-7) | the rest (05_20 too: the same take as the CMU 05_20 trained on) | [`ICLONE_VALIDATION`] | [`ICLONE_HARD`] |
+//!
+//! test-seen and test-unseen are unchanged, so their figures stay comparable across
+//! rounds. A BVH file that no name rule knows but whose skeleton a family matches is a
+//! `user` clip, in `test-unseen`; the user's [`SplitRules`] override any of these.
+//!
 //! Bandai-Namco 2's actions are numbered in alphabetical order from 0 over its ten actions
 //! ([`BANDAI2_ACTIONS`]), whatever subset of the files is present.
 //!

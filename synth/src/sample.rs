@@ -103,6 +103,10 @@ pub struct SampleConfig {
     pub input_res: usize,
     /// Truth resolutions, among 32, 64 and 128.
     pub truth_res: Vec<usize>,
+    /// Resolutions of the native PVH (among 64 and 128): the hull of the sample's mattes
+    /// (as the engine reads them: faulty, at `matte_scale`) built on the same box; none
+    /// by default.
+    pub native_res: Vec<usize>,
     /// Segmentation faults.
     pub faults: FaultProfile,
     /// Uniform jitter of the box centre on each axis, metres (the located centre moves
@@ -176,6 +180,15 @@ impl SampleConfig {
             }
             finite_pos("sequence.fps", q.fps, 0.0, 1000.0)?;
         }
+        if self.native_res.iter().any(|r| ![64, 128].contains(r)) {
+            return Err(Error::arg(
+                "native_res",
+                format!(
+                    "{:?}; expected resolutions among 64 and 128",
+                    self.native_res
+                ),
+            ));
+        }
         if self.truth_res.is_empty() || self.truth_res.iter().any(|r| ![32, 64, 128].contains(r)) {
             return Err(Error::arg(
                 "truth_res",
@@ -196,6 +209,7 @@ impl Default for SampleConfig {
             edge: 2.2,
             input_res: 32,
             truth_res: vec![64],
+            native_res: Vec::new(),
             faults: FaultProfile::realistic(),
             jitter: 0.05,
             placement_radius: 1.0,
@@ -214,6 +228,8 @@ pub struct Sample {
     pub input: Vec<f32>,
     /// Truth occupancies, one per configured resolution.
     pub truth: Vec<Vec<f32>>,
+    /// The native PVH, one per [`SampleConfig::native_res`].
+    pub native: Vec<Vec<f32>>,
     /// Joints in the box's frame (metres, origin at the box centre, z up).
     pub joints: Pose,
     /// Joints in the world (metres).
@@ -611,6 +627,17 @@ impl Generator {
                 Ok(v)
             })
             .collect::<Result<Vec<_>>>()?;
+        let native = self
+            .config
+            .native_res
+            .iter()
+            .map(|&n| {
+                let g = grid.with_res(n)?;
+                let mut v = vec![0.0; g.len()];
+                self.front.build_input(&g, &views, &mut v)?;
+                Ok(v)
+            })
+            .collect::<Result<Vec<_>>>()?;
         let mut joints: Pose = [[0.0; 3]; NUM_JOINTS];
         for (o, w) in joints.iter_mut().zip(world.iter()) {
             let l = grid.world_to_grid(&Point3::new(w[0] as f64, w[1] as f64, w[2] as f64));
@@ -619,6 +646,7 @@ impl Generator {
         Ok(Sample {
             input,
             truth,
+            native,
             joints,
             joints_world: world,
             center: [c.x, c.y, c.z],

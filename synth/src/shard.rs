@@ -10,6 +10,9 @@
 //! | `truth64_index.npy` | uint32 (nnz,) | flat `[z][y][x]` index of each non-zero truth voxel |
 //! | `truth64_value.npy` | uint8 (nnz,) | its occupancy x 255 |
 //! | `truth128_*.npy` | as above | when 128^3 truth was asked for |
+//! | `native64_*.npy`, `native128_*.npy` | as above | the native PVH: the hull of the sample's (faulty) mattes built at 64^3 / 128^3 on the same box, when asked for (the paper's reference volume) |
+//! | `absent.npy` | uint8 (S, cameras) | 1 where the camera was absent (only in sets with a scene: absent cameras, props or augmented poses) |
+//! | `props.npy`, `augmented.npy` | uint8 (S,) | props in the scene; 1 for an augmented pose (same condition) |
 //! | `joints.npy` | float32 (S, 26, 3) | joints in the box frame, metres (origin at the box centre, z up) |
 //! | `joints_world.npy` | float32 (S, 26, 3) | joints in the world, metres |
 //! | `center.npy` | float64 (S, 3) | box centre in the world, metres |
@@ -55,6 +58,7 @@ pub fn write_shard(
     index: usize,
     samples: &[Sample],
     truth_res: &[usize],
+    native_res: &[usize],
 ) -> Result<PathBuf> {
     let name = format!("shard-{index:05}");
     let fin = root.join(&name);
@@ -63,7 +67,7 @@ pub fn write_shard(
         std::fs::remove_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
     }
     std::fs::create_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
-    let result = write_contents(&tmp, samples, truth_res);
+    let result = write_contents(&tmp, samples, truth_res, native_res);
     if let Err(e) = result {
         let _ = std::fs::remove_dir_all(&tmp);
         return Err(e);
@@ -75,7 +79,48 @@ pub fn write_shard(
     Ok(fin)
 }
 
-fn write_contents(dir: &Path, samples: &[Sample], truth_res: &[usize]) -> Result<()> {
+/// A sparse volume per sample as `NAME_offsets`, `NAME_index`, `NAME_value` (see the
+/// module docs).
+fn write_sparse<'a>(
+    dir: &Path,
+    name: &str,
+    samples: &'a [Sample],
+    res: usize,
+    volume: impl Fn(&'a Sample) -> Option<&'a Vec<f32>>,
+) -> Result<()> {
+    let mut offsets = Vec::with_capacity(samples.len() + 1);
+    let mut index = Vec::new();
+    let mut value = Vec::new();
+    offsets.push(0i64);
+    for smp in samples {
+        let vol = volume(smp)
+            .ok_or_else(|| Error::arg("samples", format!("a sample without its {name} volume")))?;
+        if vol.len() != res * res * res {
+            return Err(Error::arg(
+                "samples",
+                format!("a {name} volume of {} voxels; expected {res}^3", vol.len()),
+            ));
+        }
+        for (ix, v) in vol.iter().enumerate() {
+            let q = q8(*v);
+            if q > 0 {
+                index.push(ix as u32);
+                value.push(q);
+            }
+        }
+        offsets.push(index.len() as i64);
+    }
+    write(dir, &format!("{name}_offsets.npy"), &Array1::from(offsets))?;
+    write(dir, &format!("{name}_index.npy"), &Array1::from(index))?;
+    write(dir, &format!("{name}_value.npy"), &Array1::from(value))
+}
+
+fn write_contents(
+    dir: &Path,
+    samples: &[Sample],
+    truth_res: &[usize],
+    native_res: &[usize],
+) -> Result<()> {
     let s = samples.len();
     let Some(first) = samples.first() else {
         return Err(Error::arg(
@@ -99,37 +144,39 @@ fn write_contents(dir: &Path, samples: &[Sample], truth_res: &[usize]) -> Result
     }
     write(dir, "input.npy", &input)?;
     for (t, &res) in truth_res.iter().enumerate() {
-        let mut offsets = Vec::with_capacity(s + 1);
-        let mut index = Vec::new();
-        let mut value = Vec::new();
-        offsets.push(0i64);
-        for smp in samples {
-            let vol = smp
-                .truth
-                .get(t)
-                .ok_or_else(|| Error::arg("samples", "a sample without truth"))?;
-            if vol.len() != res * res * res {
-                return Err(Error::arg(
-                    "samples",
-                    format!("a truth volume of {} voxels; expected {res}^3", vol.len()),
-                ));
-            }
-            for (ix, v) in vol.iter().enumerate() {
-                let q = q8(*v);
-                if q > 0 {
-                    index.push(ix as u32);
-                    value.push(q);
-                }
-            }
-            offsets.push(index.len() as i64);
-        }
+        write_sparse(dir, &format!("truth{res}"), samples, res, |x| {
+            x.truth.get(t)
+        })?;
+    }
+    for (t, &res) in native_res.iter().enumerate() {
+        write_sparse(dir, &format!("native{res}"), samples, res, |x| {
+            x.native.get(t)
+        })?;
+    }
+    // Absent cameras, props and augmentation: written only when some sample has them,
+    // so a plain set's shards are what they were.
+    if samples
+        .iter()
+        .any(|x| x.absent.iter().any(|a| *a) || !x.props.is_empty() || x.augmented)
+    {
+        let cams = first.absent.len();
         write(
             dir,
-            &format!("truth{res}_offsets.npy"),
-            &Array1::from(offsets),
+            "absent.npy",
+            &Array2::from_shape_fn((s, cams), |(i, c)| {
+                u8::from(samples[i].absent.get(c).copied().unwrap_or(false))
+            }),
         )?;
-        write(dir, &format!("truth{res}_index.npy"), &Array1::from(index))?;
-        write(dir, &format!("truth{res}_value.npy"), &Array1::from(value))?;
+        write(
+            dir,
+            "props.npy",
+            &Array1::from_iter(samples.iter().map(|x| x.props.len() as u8)),
+        )?;
+        write(
+            dir,
+            "augmented.npy",
+            &Array1::from_iter(samples.iter().map(|x| u8::from(x.augmented))),
+        )?;
     }
     let joints = |f: fn(&Sample) -> &pvhpose::skeleton::Pose| {
         Array3::from_shape_fn((s, 26, 3), |(i, j, a)| f(&samples[i])[j][a])

@@ -283,3 +283,78 @@ fn test_hard_samples_have_props_absent_cameras_and_stay_deterministic() {
         assert!(run.iter().all(|s| s.props == run[0].props));
     }
 }
+
+/// The native PVH: built on the sample's own box from its mattes at 64^3, written to the
+/// shard as a sparse volume that decodes to the sample's, and closer to the body than
+/// the 32^3 input is (a finer hull of the same views).
+#[test]
+fn the_native_pvh_is_written_beside_the_truth() {
+    let rig = rigs::preset("ring8").unwrap();
+    let out = std::env::temp_dir().join(format!("pvhpose-native-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let opts = dataset::DatasetOptions {
+        sources: Sources::one(&data("mocap")),
+        rig: "ring8".into(),
+        split: Split::TestUnseen,
+        frames: 6,
+        seed: 9,
+        out: out.clone(),
+        shard_size: 6,
+        config: SampleConfig {
+            truth_res: vec![64],
+            native_res: vec![64],
+            ..Default::default()
+        },
+    };
+    dataset::generate(&opts, &|_, _| {}).unwrap();
+    let clips = load_sources(&opts.sources, Split::TestUnseen)
+        .unwrap()
+        .clips;
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 9, opts.config.clone()).unwrap();
+    let samples = dataset::make_range(&gen, 0..6, false).unwrap();
+    let shard = out.join("shard-00000");
+    let read = |n: &str| shard.join(n);
+    let o: ndarray::Array1<i64> = ndarray_npy::read_npy(read("native64_offsets.npy")).unwrap();
+    let ix: ndarray::Array1<u32> = ndarray_npy::read_npy(read("native64_index.npy")).unwrap();
+    let v: ndarray::Array1<u8> = ndarray_npy::read_npy(read("native64_value.npy")).unwrap();
+    assert!(
+        !read("absent.npy").exists(),
+        "a plain set's shards are as before"
+    );
+    let iou = |a: &[f32], b: &[f32]| {
+        let (mut i, mut u) = (0, 0);
+        for (x, y) in a.iter().zip(b) {
+            let (x, y) = (*x >= 0.5, *y >= 0.5);
+            i += usize::from(x && y);
+            u += usize::from(x || y);
+        }
+        i as f64 / u.max(1) as f64
+    };
+    for (k, s) in samples.iter().enumerate() {
+        let mut vol = vec![0u8; 64 * 64 * 64];
+        for e in o[k] as usize..o[k + 1] as usize {
+            vol[ix[e] as usize] = v[e];
+        }
+        let want: Vec<u8> = s.native[0]
+            .iter()
+            .map(|x| (x.clamp(0.0, 1.0) * 255.0).round() as u8)
+            .collect();
+        assert!(
+            vol == want,
+            "sample {k}: the shard's native PVH is the sample's"
+        );
+        // The input at 32^3, each voxel repeated 2x2x2, against the native 64^3.
+        let coarse: Vec<f32> = (0..64 * 64 * 64)
+            .map(|i| {
+                let (x, y, z) = (i % 64 / 2, i / 64 % 64 / 2, i / 4096 / 2);
+                s.input[z * 1024 + y * 32 + x]
+            })
+            .collect();
+        let (fine, blocky) = (iou(&s.native[0], &s.truth[0]), iou(&coarse, &s.truth[0]));
+        assert!(
+            fine > blocky,
+            "sample {k}: native {fine:.3} vs 32^3 {blocky:.3}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
