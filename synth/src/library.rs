@@ -29,8 +29,8 @@
 //! rounds. A BVH file that no name rule knows but whose skeleton a family matches is a
 //! `user` clip, in `test-unseen`; the user's [`SplitRules`] override any of these.
 //!
-//! Bandai-Namco 2's actions are numbered in alphabetical order from 0 over its ten actions
-//! ([`BANDAI2_ACTIONS`]), whatever subset of the files is present.
+//! Bandai-Namco 2's actions are numbered in alphabetical order from 0 over the actions
+//! present in the folder.
 //!
 //! # Heading
 //!
