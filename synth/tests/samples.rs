@@ -219,10 +219,41 @@ fn bad_input_fails_cleanly() {
         jitter: f64::NAN,
         ..Default::default()
     };
-    let e = Generator::new(&rigs::preset("ring8").unwrap(), clips, Split::Train, 1, bad)
-        .err()
-        .unwrap();
+    let e = Generator::new(
+        &rigs::preset("ring8").unwrap(),
+        clips.clone(),
+        Split::Train,
+        1,
+        bad,
+    )
+    .err()
+    .unwrap();
     assert!(e.to_string().starts_with("invalid `jitter`: NaN"), "{e}");
+    let bad = SampleConfig {
+        native_res: vec![64, 96],
+        ..Default::default()
+    };
+    let e = Generator::new(
+        &rigs::preset("ring8").unwrap(),
+        clips.clone(),
+        Split::Train,
+        1,
+        bad,
+    )
+    .err()
+    .unwrap();
+    assert!(
+        e.to_string()
+            .contains("expected resolutions among 64 and 128"),
+        "{e}"
+    );
+    // A split file that names no clip: refused before anything is written.
+    let mut o = options(&out, Split::Train, 1);
+    o.sources.rules.push_arg("nothing/*.bvh=train").unwrap();
+    let e = dataset::generate(&o, &|_, _| {}).unwrap_err();
+    assert!(e.to_string().contains("matches no clip"), "{e}");
+    assert!(std::fs::read_dir(&out).map(|r| r.count()).unwrap_or(0) == 0);
+    assert!("tall".parse::<pvhpose_synth::subject::Bodies>().is_err());
     // A split with no clips in the library.
     let mut o = options(&out, Split::Validation, 1);
     o.sources = library::Sources::one(&mocap());
