@@ -259,6 +259,90 @@ fn synth_writes_a_data_set_and_a_preview() {
     let _ = std::fs::remove_dir_all(&tmp);
 }
 
+/// The data engine's new options end to end: two motion folders, test-hard (props,
+/// absent cameras, augmented poses, children and large adults), the native PVH, and a
+/// user's split rule putting a bundled train clip into test-hard.
+#[test]
+fn synth_makes_test_hard_from_two_folders_with_a_split_rule() {
+    let tmp = std::env::temp_dir().join(format!("pvhpose-cli-hard-{}", std::process::id()));
+    let (a, b) = (fixture("mocap"), fixture("mocap-extra"));
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        a.to_str().unwrap(),
+        "--mocap",
+        b.to_str().unwrap(),
+        "--clip-split",
+        "cmu_bvh11_131_01_60f.bvh=test-hard",
+        "--split",
+        "test-hard",
+        "--frames",
+        "8",
+        "--shard-size",
+        "8",
+        "--sequence",
+        "4",
+        "--native",
+        "64",
+        "--out",
+        tmp.to_str().unwrap(),
+    ]);
+    assert!(
+        res.status.success(),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.join("manifest.json")).unwrap()).unwrap();
+    let clips: Vec<&str> = m["clips"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["action"].as_str().unwrap())
+        .collect();
+    assert_eq!(clips, ["131_01", "martial_09"], "{}", m["clips"]);
+    assert_eq!(m["bodies"], "hard");
+    assert_eq!(m["scene"]["props"], 2);
+    assert_eq!(m["native_res"][0], 64);
+    for f in [
+        "native64_index.npy",
+        "absent.npy",
+        "props.npy",
+        "augmented.npy",
+    ] {
+        assert!(tmp.join("shard-00000").join(f).is_file(), "{f}");
+    }
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        a.to_str().unwrap(),
+        "--clip-split",
+        "no-such-clip.bvh=train",
+        "--out",
+        tmp.to_str().unwrap(),
+    ]);
+    assert!(
+        String::from_utf8_lossy(&res.stderr).contains("`no-such-clip.bvh` matches no clip"),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        a.to_str().unwrap(),
+        "--bodies",
+        "tall",
+        "--out",
+        tmp.to_str().unwrap(),
+    ]);
+    assert!(
+        String::from_utf8_lossy(&res.stderr).contains("expected seen, unseen or hard"),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
 /// What `pvhpose pvh` is pointed at is checked (issue 17): an output folder that does not
 /// exist is not made, a pattern may not leave its folder, PGM mattes decode, and a camera
 /// whose file is a folder or a truncated JPEG is an error naming it, not a camera quietly
