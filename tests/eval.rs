@@ -383,3 +383,43 @@ fn bad_configuration_is_an_error_naming_what_was_expected() {
         .unwrap_err()
         .contains("locate or truth"));
 }
+
+/// test-hard end to end on the bundled clips (the karate take held out there): children
+/// and large adults, props, absent cameras and augmented poses go through the engine, and
+/// the report's new measures are what they say (shares in [0, 1], the better labelling
+/// never worse, the native PVH at x1 the engine's own input).
+#[test]
+fn test_hard_runs_through_the_engine_with_every_new_measure() {
+    let cfg = EvalConfig {
+        sources: Sources {
+            roots: vec![data("mocap"), data("mocap-extra")],
+            rules: Default::default(),
+        },
+        splits: vec![SplitRun::model_card(Split::TestHard)],
+        frames: 20,
+        scales: vec![1],
+        models: models(),
+        ..EvalConfig::model_card(Split::TestHard, 1)
+    };
+    let report = eval::run(&cfg, &mut |_, _| {}).expect("eval runs");
+    let row = &report.rows[0];
+    println!(
+        "test-hard: {} of {} found, MPJPE {:.1} mm, L/R swapped {:.2}, best labelling {:.1}, \
+         > 200 mm {:.2}, native IoU {:.3}",
+        row.frames_found,
+        row.frames,
+        row.mpjpe_mm,
+        row.lr_swapped_share,
+        row.mpjpe_best_labelling_mm,
+        row.share_over_200mm,
+        row.volume_iou_native
+    );
+    assert_eq!(row.data, "test-hard");
+    assert_eq!(row.frames, 20);
+    assert!(row.frames_found > 0);
+    assert!((0.0..=1.0).contains(&row.lr_swapped_share));
+    assert!(row.mpjpe_best_labelling_mm <= row.mpjpe_mm + 1e-9);
+    assert!(row.native_mse_tricubic_e3 < 1e-9);
+    assert!(row.per_action.keys().all(|a| a.starts_with("cmu-martial:")));
+    assert!(eval::markdown(&report).contains("| x1 | test-hard | locate |"));
+}
