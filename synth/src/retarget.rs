@@ -630,22 +630,24 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<(Rules, Vec<String>)> {
     };
     let left = side(true)?;
     let right = side(false)?;
+    // Spine, chest, neck and head on joints of those names, the crown by rule A.
+    let trunk = |[spine, chest, neck, head]: [&str; 4]| -> Result<Rules> {
+        let head = lk.get(head, C::Head)?;
+        Ok(Rules {
+            spine: Pt::J(lk.get(spine, C::Spine)?),
+            chest: Pt::J(lk.get(chest, C::Chest)?),
+            neck: Pt::J(lk.get(neck, C::Neck)?),
+            head: Pt::J(head),
+            crown: Crown::Extend {
+                joint: head,
+                axis: unit_offset(head, C::HeadTop)?,
+            },
+            left,
+            right,
+        })
+    };
     let rules = match family {
-        Family::Bandai => {
-            let head = lk.get("Head", C::Head)?;
-            Rules {
-                spine: Pt::J(lk.get("Spine", C::Spine)?),
-                chest: Pt::J(lk.get("Chest", C::Chest)?),
-                neck: Pt::J(lk.get("Neck", C::Neck)?),
-                head: Pt::J(head),
-                crown: Crown::Extend {
-                    joint: head,
-                    axis: unit_offset(head, C::HeadTop)?,
-                },
-                left,
-                right,
-            }
-        }
+        Family::Bandai => trunk(["Spine", "Chest", "Neck", "Head"])?,
         Family::CmuMotionBuilder => {
             let hips = lk.get("Hips", C::Spine)?;
             let spine = lk.get("Spine", C::Spine)?;
@@ -695,21 +697,12 @@ fn bvh_rules(bvh: &Bvh, family: Family) -> Result<(Rules, Vec<String>)> {
                 right,
             }
         }
-        Family::CcBase => {
-            let head = lk.get("CC_Base_Head", C::Head)?;
-            Rules {
-                spine: Pt::J(lk.get("CC_Base_Spine01", C::Spine)?),
-                chest: Pt::J(lk.get("CC_Base_Spine02", C::Chest)?),
-                neck: Pt::J(lk.get("CC_Base_NeckTwist01", C::Neck)?),
-                head: Pt::J(head),
-                crown: Crown::Extend {
-                    joint: head,
-                    axis: unit_offset(head, C::HeadTop)?,
-                },
-                left,
-                right,
-            }
-        }
+        Family::CcBase => trunk([
+            "CC_Base_Spine01",
+            "CC_Base_Spine02",
+            "CC_Base_NeckTwist01",
+            "CC_Base_Head",
+        ])?,
         Family::DeepMimic => return Err(deepmimic_not_bvh()),
     };
     Ok((rules, lk.warnings.into_inner()))

@@ -616,28 +616,24 @@ impl Generator {
         let grid = self.front.grid(c)?;
         let mut input = vec![0.0; grid.len()];
         self.front.build_input(&grid, &views, &mut input)?;
-        let truth = self
-            .config
-            .truth_res
-            .iter()
-            .map(|&n| {
-                let g = grid.with_res(n)?;
-                let mut v = vec![0.0; g.len()];
-                body.occupancy(&g, &mut v);
-                Ok(v)
-            })
-            .collect::<Result<Vec<_>>>()?;
-        let native = self
-            .config
-            .native_res
-            .iter()
-            .map(|&n| {
-                let g = grid.with_res(n)?;
-                let mut v = vec![0.0; g.len()];
-                self.front.build_input(&g, &views, &mut v)?;
-                Ok(v)
-            })
-            .collect::<Result<Vec<_>>>()?;
+        // A volume per resolution on the sample's box.
+        let volumes = |res: &[usize], fill: &dyn Fn(&pvhpose::Grid, &mut [f32]) -> Result<()>| {
+            res.iter()
+                .map(|&n| {
+                    let g = grid.with_res(n)?;
+                    let mut v = vec![0.0; g.len()];
+                    fill(&g, &mut v)?;
+                    Ok(v)
+                })
+                .collect::<Result<Vec<_>>>()
+        };
+        let truth = volumes(&self.config.truth_res, &|g, v| {
+            body.occupancy(g, v);
+            Ok(())
+        })?;
+        let native = volumes(&self.config.native_res, &|g, v| {
+            Ok(self.front.build_input(g, &views, v)?)
+        })?;
         let mut joints: Pose = [[0.0; 3]; NUM_JOINTS];
         for (o, w) in joints.iter_mut().zip(world.iter()) {
             let l = grid.world_to_grid(&Point3::new(w[0] as f64, w[1] as f64, w[2] as f64));
