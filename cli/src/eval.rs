@@ -1099,6 +1099,15 @@ fn fmt3(v: f64) -> String {
     }
 }
 
+/// A ratio as `1.23x`, `-` when there is none.
+fn ratio(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.2}x")
+    } else {
+        "-".into()
+    }
+}
+
 fn pct(v: Option<f64>) -> String {
     match v {
         Some(x) if x.is_finite() => format!("{:.1}", x * 100.0),
@@ -1180,11 +1189,7 @@ pub fn markdown(r: &Report) -> String {
             pck_l,
             fmt3(x.volume_mse_net_e3),
             fmt3(x.volume_mse_tricubic_e3),
-            if x.volume_mse_ratio.is_finite() {
-                format!("{:.2}x", x.volume_mse_ratio)
-            } else {
-                "-".into()
-            },
+            ratio(x.volume_mse_ratio),
             fmt3(x.volume_iou_net),
             fmt3(x.volume_iou_tricubic),
         );
@@ -1207,11 +1212,7 @@ pub fn markdown(r: &Report) -> String {
             fmt3(x.volume_iou_native),
             fmt3(x.native_mse_net_e3),
             fmt3(x.native_mse_tricubic_e3),
-            if x.native_mse_ratio.is_finite() {
-                format!("{:.2}x", x.native_mse_ratio)
-            } else {
-                "-".into()
-            },
+            ratio(x.native_mse_ratio),
             fmt3(x.native_iou_net),
             fmt3(x.native_iou_tricubic),
             pct(Some(x.lr_swapped_share)),

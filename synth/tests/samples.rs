@@ -215,33 +215,27 @@ fn bad_input_fails_cleanly() {
         e.to_string().contains("expected a rig whose up is +z"),
         "{e}"
     );
-    let bad = SampleConfig {
+    // A configuration that cannot work: the generator's error.
+    let refused = |bad: SampleConfig| {
+        Generator::new(
+            &rigs::preset("ring8").unwrap(),
+            clips.clone(),
+            Split::Train,
+            1,
+            bad,
+        )
+        .err()
+        .unwrap()
+    };
+    let e = refused(SampleConfig {
         jitter: f64::NAN,
         ..Default::default()
-    };
-    let e = Generator::new(
-        &rigs::preset("ring8").unwrap(),
-        clips.clone(),
-        Split::Train,
-        1,
-        bad,
-    )
-    .err()
-    .unwrap();
+    });
     assert!(e.to_string().starts_with("invalid `jitter`: NaN"), "{e}");
-    let bad = SampleConfig {
+    let e = refused(SampleConfig {
         native_res: vec![64, 96],
         ..Default::default()
-    };
-    let e = Generator::new(
-        &rigs::preset("ring8").unwrap(),
-        clips.clone(),
-        Split::Train,
-        1,
-        bad,
-    )
-    .err()
-    .unwrap();
+    });
     assert!(
         e.to_string()
             .contains("expected resolutions among 64 and 128"),
