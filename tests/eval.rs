@@ -260,9 +260,12 @@ fn agrees_with_evaluate_py_on_the_same_held_out_frames() {
         scales: vec![1, 2],
         boxes: vec![Boxes::Truth, Boxes::Locate],
         models: models(),
+        // The native PVH from the engine's own mattes: at x1 it is the engine's input.
+        native_scale: None,
         ..EvalConfig::model_card(Split::TestUnseen, 1)
     };
     let report = eval::run(&cfg, &mut |_, _| {}).expect("eval runs");
+    assert_eq!(report.native_matte_scale, 0.25);
     assert_eq!(report.rows.len(), 4, "2 scales x 2 box sources");
     for row in &report.rows {
         println!(
@@ -387,7 +390,8 @@ fn bad_configuration_is_an_error_naming_what_was_expected() {
 /// test-hard end to end on the bundled clips (the karate take held out there): children
 /// and large adults, props, absent cameras and augmented poses go through the engine, and
 /// the report's new measures are what they say (shares in [0, 1], the better labelling
-/// never worse, the native PVH at x1 the engine's own input).
+/// never worse, the native PVH at x1 filmed at full resolution: the engine's hull, more
+/// sharply).
 #[test]
 fn test_hard_runs_through_the_engine_with_every_new_measure() {
     let cfg = EvalConfig {
@@ -419,7 +423,16 @@ fn test_hard_runs_through_the_engine_with_every_new_measure() {
     assert!(row.frames_found > 0);
     assert!((0.0..=1.0).contains(&row.lr_swapped_share));
     assert!(row.mpjpe_best_labelling_mm <= row.mpjpe_mm + 1e-9);
-    assert!(row.native_mse_tricubic_e3 < 1e-9);
+    // The native PVH from the cameras' full resolution (the model card's): another film
+    // of the same views than the engine's input, so at 32^3 the same hull, not the same
+    // values.
+    assert_eq!(report.native_matte_scale, 1.0);
+    assert!(row.native_mse_tricubic_e3 > 0.0);
+    assert!(
+        (0.8..1.0).contains(&row.native_iou_tricubic),
+        "{}",
+        row.native_iou_tricubic
+    );
     assert!(row.per_action.keys().all(|a| a.starts_with("cmu-martial:")));
     assert!(eval::markdown(&report).contains("| x1 | test-hard | locate |"));
 }

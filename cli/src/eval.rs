@@ -40,7 +40,9 @@ use pvhpose_synth::dataset;
 use pvhpose_synth::faults::FaultProfile;
 use pvhpose_synth::library::{Sources, Split};
 use pvhpose_synth::rigs;
-use pvhpose_synth::sample::{Generator, Sample, SampleConfig, SceneChoice, SequenceConfig};
+use pvhpose_synth::sample::{
+    views_of, Generator, Sample, SampleConfig, SceneChoice, SequenceConfig,
+};
 use pvhpose_synth::subject::Bodies;
 use serde::Serialize;
 
@@ -150,6 +152,10 @@ pub struct EvalConfig {
     pub faults: String,
     /// Fraction of the rig's resolution the mattes are rendered at (None: the preset's).
     pub matte_scale: Option<f64>,
+    /// Fraction of the rig's resolution the native PVH's mattes are filmed at, with the
+    /// same faults (1: the cameras' full resolution, the paper's reference); None: the
+    /// engine's own mattes.
+    pub native_scale: Option<f64>,
     /// Frame rate of the sequences.
     pub fps: f64,
     /// Threads for the data engine, the PVH and the networks.
@@ -182,6 +188,7 @@ impl EvalConfig {
             models: PathBuf::from("onnx"),
             faults: "realistic".into(),
             matte_scale: None,
+            native_scale: Some(1.0),
             fps: 30.0,
             threads: 2,
             scene: None,
@@ -408,6 +415,8 @@ pub struct Report {
     pub models: String,
     /// Fault profile.
     pub faults: String,
+    /// Fraction of the rig's resolution the native PVH's mattes were filmed at.
+    pub native_matte_scale: f64,
     /// Frames per split.
     pub frames: usize,
     /// The splits.
@@ -653,9 +662,10 @@ impl RowState {
 struct FrameCtx<'a> {
     sample: &'a Sample,
     views: &'a [MatteView<'a>],
-    /// The SDK's front half on the rendered rig, for the native PVH.
+    /// The SDK's front half on the native PVH's cameras.
     front: &'a pvhpose::front::FrontEnd,
-    /// `views` without the ones that failed this frame, as the engine builds from.
+    /// The native PVH's views: the native film's (or `views`), without the ones the
+    /// engine leaves out this frame.
     screened: &'a [MatteView<'a>],
     action: &'a str,
     seq_pos: Option<usize>,
@@ -804,13 +814,16 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
     let mut done = 0;
     let mut rows = Vec::new();
     let mut infos = Vec::new();
+    let matte_scale = cfg
+        .matte_scale
+        .unwrap_or_else(|| rigs::default_matte_scale(&cfg.rig));
+    let native_scale = cfg.native_scale.filter(|s| *s != matte_scale);
     for sr in &cfg.splits {
         let loaded = dataset::load_sources(&cfg.sources, sr.split).map_err(|e| e.to_string())?;
         let clips = loaded.clips;
         let config = SampleConfig {
-            matte_scale: cfg
-                .matte_scale
-                .unwrap_or_else(|| rigs::default_matte_scale(&cfg.rig)),
+            matte_scale,
+            native_matte_scale: native_scale,
             // The truth volume is made here on each engine's own box; the generator's
             // (unused) is the cheapest. Truth resolutions do not change the samples.
             truth_res: vec![32],
@@ -901,6 +914,21 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
             },
         )
         .map_err(|e| e.to_string())?;
+        // The native PVH's builder, on its own film's cameras when it has one.
+        let native_front = match gen.native_rig() {
+            Some(r) => Some(
+                pvhpose::front::FrontEnd::new(
+                    r,
+                    pvhpose::front::FrontOptions {
+                        combine,
+                        threads: cfg.threads,
+                        ..Default::default()
+                    },
+                )
+                .map_err(|e| e.to_string())?,
+            ),
+            None => None,
+        };
         for w in &loaded.warnings {
             eprintln!("warning: {w}");
         }
@@ -921,31 +949,27 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
             for (i, s) in (start..end).zip(&samples) {
                 not_located += usize::from(!s.located);
                 let mattes = s.mattes.as_deref().unwrap_or(&[]);
-                let views = gen
-                    .rig()
-                    .cameras()
-                    .iter()
-                    .zip(mattes)
-                    .zip(&s.absent)
-                    .map(|((c, m), gone)| {
-                        if *gone {
-                            Ok(MatteView::absent())
-                        } else {
-                            MatteView::f32(m, c.width(), c.height(), c.width() as usize)
-                        }
-                    })
-                    .collect::<pvhpose::Result<Vec<_>>>()
-                    .map_err(|e| e.to_string())?;
+                let views = views_of(gen.rig(), mattes, &s.absent).map_err(|e| e.to_string())?;
                 let action = actions
                     .get(s.clip as usize)
                     .map(String::as_str)
                     .unwrap_or("?");
                 let screened = front.screen(&views).into_owned();
+                let native_views = match (gen.native_rig(), &s.native_mattes) {
+                    (Some(r), Some(m)) => {
+                        Some(views_of(r, m, &s.left_out).map_err(|e| e.to_string())?)
+                    }
+                    _ => None,
+                };
+                let (native_front, native_views) = match (&native_front, &native_views) {
+                    (Some(f), Some(v)) => (f, &v[..]),
+                    _ => (&front, &screened[..]),
+                };
                 let ctx = FrameCtx {
                     sample: s,
                     views: &views,
-                    front: &front,
-                    screened: &screened,
+                    front: native_front,
+                    screened: native_views,
                     action,
                     seq_pos: sr.sequence.map(|l| i % l),
                 };
@@ -994,6 +1018,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         mocap: roots(&cfg.sources),
         models: cfg.models.display().to_string(),
         faults: cfg.faults.clone(),
+        native_matte_scale: native_scale.unwrap_or(matte_scale),
         frames: cfg.frames,
         splits: infos,
         rows,
@@ -1194,11 +1219,23 @@ pub fn markdown(r: &Report) -> String {
             fmt3(x.volume_iou_tricubic),
         );
     }
-    o += "\nVolumes against the body and against the native PVH (the hull of the same mattes \
-          built at the output resolution on the same box: the paper's Table 4 reference), MSE x \
-          1e-3 and IoU; and left/right: the share of found frames closer to the truth with the \
-          left and right labels swapped, the MPJPE if every frame took the better labelling, \
-          and the share of frames above 200 mm (raw, + LSTM):\n\n| model | split | boxes | \
+    let film = if r.native_matte_scale == 1.0 {
+        "filmed at the cameras' full resolution".to_string()
+    } else {
+        format!(
+            "filmed at {} of the cameras' resolution",
+            r.native_matte_scale
+        )
+    };
+    o += &format!(
+        "\nVolumes against the body and against the native PVH (the hull of the same views, \
+         {film} with the same faults, built at the output resolution on the same box: the \
+         paper's Table 4 reference), MSE x 1e-3 and IoU; and left/right: the share of found \
+         frames closer to the truth with the left and right labels swapped, the MPJPE if every \
+         frame took the better labelling, and the share of frames above 200 mm (raw, + \
+         LSTM):\n\n"
+    );
+    o += "| model | split | boxes | \
           native vs body MSE | IoU | net vs native MSE | tricubic vs native | ratio | IoU net | \
           tricubic | L/R swapped | best-labelling MPJPE | > 200 mm | + LSTM |\n\
           |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -55,6 +55,11 @@ pub struct EvalArgs {
     /// preset's, as `pvhpose synth`).
     #[arg(long)]
     matte_scale: Option<f64>,
+    /// Fraction of the rig's resolution the native PVH's mattes are filmed at, with the
+    /// same faults (1: the cameras' full resolution, the paper's reference; the
+    /// --matte-scale value: the engine's own mattes, cheaper).
+    #[arg(long, default_value_t = 1.0)]
+    native_scale: f64,
     /// Threads.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -104,6 +109,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         models: a.models.clone(),
         faults: a.faults.clone(),
         matte_scale: a.matte_scale,
+        native_scale: Some(a.native_scale),
         fps: a.fps,
         threads: a.threads,
         scene: None,

@@ -41,10 +41,16 @@ pub struct SynthArgs {
     /// Truth resolutions, comma-separated (64, 128).
     #[arg(long, default_value = "64", value_delimiter = ',')]
     truth: Vec<usize>,
-    /// Also write the native PVH (the hull of the same mattes at the output resolution,
-    /// the paper's reference volume) at these resolutions, comma-separated (64, 128).
+    /// Also write the native PVH (the hull of the same views built at the output
+    /// resolution, the paper's reference volume) at these resolutions, comma-separated
+    /// (64, 128).
     #[arg(long, value_delimiter = ',')]
     native: Vec<usize>,
+    /// Fraction of the rig's resolution the native PVH's mattes are filmed at, with the
+    /// same faults (1: the cameras' full resolution, as the paper's reference; the
+    /// --matte-scale value: the sample's own mattes, cheaper).
+    #[arg(long, default_value_t = 1.0)]
+    native_scale: f64,
     /// Samples per shard.
     #[arg(long, default_value_t = 256)]
     shard_size: usize,
@@ -79,12 +85,15 @@ pub fn run(a: SynthArgs) -> CliResult {
     })?;
     // Checked before any work: the folders exist, the rules parse.
     a.motion.sources()?;
+    let matte_scale = a
+        .matte_scale
+        .unwrap_or_else(|| rigs::default_matte_scale(&a.rig));
     let config = SampleConfig {
-        matte_scale: a
-            .matte_scale
-            .unwrap_or_else(|| rigs::default_matte_scale(&a.rig)),
+        matte_scale,
         truth_res: a.truth.clone(),
         native_res: a.native.clone(),
+        native_matte_scale: (!a.native.is_empty() && a.native_scale != matte_scale)
+            .then_some(a.native_scale),
         faults,
         combine: a.combine,
         sequence: a.sequence.map(|len| SequenceConfig { len, fps: a.fps }),

@@ -304,6 +304,10 @@ fn synth_makes_test_hard_from_two_folders_with_a_split_rule() {
     assert_eq!(m["bodies"], "hard");
     assert_eq!(m["scene"]["props"], 2);
     assert_eq!(m["native_res"][0], 64);
+    assert_eq!(
+        m["native_matte_scale"], 1.0,
+        "the cameras' full resolution by default"
+    );
     for f in [
         "native64_index.npy",
         "absent.npy",
@@ -340,6 +344,24 @@ fn synth_makes_test_hard_from_two_folders_with_a_split_rule() {
         "{}",
         String::from_utf8_lossy(&res.stderr)
     );
+    let fresh = tmp.join("not-made");
+    let res = pvhpose(&[
+        "synth",
+        "--mocap",
+        a.to_str().unwrap(),
+        "--native",
+        "64",
+        "--native-scale",
+        "0",
+        "--out",
+        fresh.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&res.stderr);
+    assert!(
+        !res.status.success() && err.contains("native_matte_scale") && err.contains("(0, 4]"),
+        "{err}"
+    );
+    assert!(!fresh.exists(), "nothing written");
     let _ = std::fs::remove_dir_all(&tmp);
 }
 

@@ -113,6 +113,8 @@ pub fn generate(
         ));
     }
     let rig = rigs::preset(&opts.rig)?;
+    // A bad configuration fails before the output folder is made.
+    opts.config.validate()?;
     check_writable(&opts.out)?;
     let Loaded { clips, warnings } = load_sources(&opts.sources, opts.split)?;
     let gen = Generator::new(&rig, clips, opts.split, opts.seed, opts.config.clone())?;
@@ -175,6 +177,7 @@ fn write_manifest(
         "input_res": cfg.input_res,
         "truth_res": cfg.truth_res,
         "native_res": cfg.native_res,
+        "native_matte_scale": cfg.native_matte_scale.unwrap_or(cfg.matte_scale),
         "edge_m": cfg.edge,
         "box": "centred where the SDK's subject finder (pvhpose::locate, refined) puts the person: occupancy centroid across the up axis, middle of the hull's extent along it; on the body's bounds when not located; plus uniform jitter",
         "jitter_m": cfg.jitter,

@@ -259,21 +259,180 @@ pub fn apply(
     matte: &mut [f32],
     scratch: &mut Vec<f32>,
 ) -> AppliedFaults {
+    draw(profile, rng, ctx, matte, scratch, None)
+}
+
+/// As [`apply`], also recording into `log` (cleared first) what was drawn, so that
+/// [`FaultLog::replay`] can put the same faults on the same view rendered at another
+/// resolution. The matte and `rng` end exactly as [`apply`] leaves them.
+pub fn apply_logged(
+    profile: &FaultProfile,
+    rng: &mut Rng,
+    ctx: &FaultContext,
+    matte: &mut [f32],
+    scratch: &mut Vec<f32>,
+    log: &mut FaultLog,
+) -> AppliedFaults {
+    log.ops.clear();
+    log.width = ctx.width;
+    log.height = ctx.height;
+    draw(profile, rng, ctx, matte, scratch, Some(log))
+}
+
+/// The faults one [`apply_logged`] call drew on one view, in the order drawn: what the
+/// native PVH needs to see the same faults on the same view filmed at the camera's
+/// full resolution (the paper's reference is built from the cameras' own images).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FaultLog {
+    width: u32,
+    height: u32,
+    ops: Vec<Op>,
+}
+
+impl FaultLog {
+    /// The size of the image the faults were drawn on (0 x 0 before any).
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// Whether nothing was drawn.
+    pub fn is_empty(&self) -> bool {
+        self.ops.is_empty()
+    }
+
+    /// Put the logged faults on `matte`, the same view rendered at `width x height`
+    /// (pixel centres mapped as [`pvhpose::Camera::resized_to`] maps them): shapes move
+    /// and grow with the image, the blur radius grows with it (at least 1 px), noise
+    /// keeps its level per pixel (drawn afresh from the logged seeds), a flood keeps its
+    /// share of the image, a dropped camera stays dropped. At the logged size the
+    /// result is bit-identical to what [`apply_logged`] made. A matte whose length is
+    /// not `width * height`, or an empty log, is left untouched.
+    pub fn replay(&self, width: u32, height: u32, matte: &mut [f32], scratch: &mut Vec<f32>) {
+        let (w, h) = (width as usize, height as usize);
+        if self.width == 0 || self.height == 0 || w.checked_mul(h) != Some(matte.len()) || w == 0 {
+            return;
+        }
+        let sx = width as f32 / self.width as f32;
+        let sy = height as f32 / self.height as f32;
+        let img = Image { w, h };
+        for op in &self.ops {
+            exec(&op.scaled(sx, sy), img, matte, scratch);
+        }
+    }
+}
+
+/// One drawn fault, ready to draw (see [`apply`] for what each is).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Op {
+    /// The matte replaced by all 1.0.
+    Drop,
+    /// A hard-edged ellipse multiplied by `1 - depth` (missing extremity: depth 1; hole).
+    Erase { e: Ellipse, depth: f32 },
+    /// A soft shadow blob of peak `value` (smoothstep to its rim).
+    Shadow { e: Ellipse, value: f32 },
+    /// A false-positive blob of peak `value` (flat top, soft outer quarter).
+    Blob { e: Ellipse, value: f32 },
+    /// Box blur of radius `r` px.
+    Blur { r: usize },
+    /// Noise of `sigma` from the eight xorshift lanes `lanes`.
+    Noise { sigma: f32, lanes: [u32; 8] },
+    /// Mis-exposure ([`flood`]).
+    Flood(FloodDraw),
+}
+
+impl Op {
+    /// The same fault on the image scaled by `sx`, `sy` (1, 1: itself).
+    fn scaled(&self, sx: f32, sy: f32) -> Op {
+        if sx == 1.0 && sy == 1.0 {
+            return *self;
+        }
+        match *self {
+            Op::Erase { e, depth } => Op::Erase {
+                e: e.scaled(sx, sy),
+                depth,
+            },
+            Op::Shadow { e, value } => Op::Shadow {
+                e: e.scaled(sx, sy),
+                value,
+            },
+            Op::Blob { e, value } => Op::Blob {
+                e: e.scaled(sx, sy),
+                value,
+            },
+            Op::Blur { r } => Op::Blur {
+                r: ((r as f32 * 0.5 * (sx + sy)).round() as usize).max(1),
+            },
+            op => op,
+        }
+    }
+}
+
+/// Draw `op` on `matte`; whether it touched the image.
+fn exec(op: &Op, img: Image, matte: &mut [f32], scratch: &mut Vec<f32>) -> bool {
+    match op {
+        Op::Drop => {
+            matte.fill(1.0);
+            true
+        }
+        Op::Erase { e, depth } => img.for_ellipse(matte, e, 1.0, |m, q| {
+            *m *= 1.0 - depth * e.hard_coverage(q);
+        }),
+        Op::Shadow { e, value } => img.for_ellipse(matte, e, 0.0, |m, q| {
+            let t = 1.0 - q;
+            if t > 0.0 {
+                let g = t * t * (3.0 - 2.0 * t);
+                *m += (1.0 - *m) * value * g;
+            }
+        }),
+        Op::Blob { e, value } => img.for_ellipse(matte, e, 1.0, |m, q| {
+            // Flat top, soft rim over the outer quarter of the radius.
+            let g = ((1.0 - q.sqrt()) * 4.0).clamp(0.0, 1.0);
+            *m += (1.0 - *m) * value * g;
+        }),
+        Op::Blur { r } => {
+            box_blur(matte, img.w, img.h, (*r).min(img.w.max(img.h)), scratch);
+            true
+        }
+        Op::Noise { sigma, lanes } => {
+            add_noise(matte, *sigma, *lanes);
+            true
+        }
+        Op::Flood(f) => {
+            flood(matte, img, f);
+            true
+        }
+    }
+}
+
+fn draw(
+    profile: &FaultProfile,
+    rng: &mut Rng,
+    ctx: &FaultContext,
+    matte: &mut [f32],
+    scratch: &mut Vec<f32>,
+    mut log: Option<&mut FaultLog>,
+) -> AppliedFaults {
     let (w, h) = (ctx.width as usize, ctx.height as usize);
     match w.checked_mul(h) {
         Some(n) if n == matte.len() && n > 0 => {}
         _ => return AppliedFaults::default(),
     }
+    let img = Image { w, h };
+    let mut run = |op: Op, matte: &mut [f32], scratch: &mut Vec<f32>| {
+        if let Some(l) = log.as_deref_mut() {
+            l.ops.push(op);
+        }
+        exec(&op, img, matte, scratch)
+    };
     let mut bits = 0u16;
 
     if chance(rng, profile.drop_camera) {
-        matte.fill(1.0);
+        run(Op::Drop, matte, scratch);
         return AppliedFaults {
             bits: AppliedFaults::DROP_CAMERA,
         };
     }
 
-    let img = Image { w, h };
     let body_h = if ctx.body_height_px.is_finite() && ctx.body_height_px > 0.0 {
         ctx.body_height_px.min(4.0 * w.max(h) as f32)
     } else {
@@ -291,10 +450,14 @@ pub fn apply(
             continue;
         }
         let disc = Ellipse::new(e[0], e[1], r, r, 0.0);
-        let hit = img.for_ellipse(matte, &disc, 1.0, |m, q| {
-            *m *= 1.0 - disc.hard_coverage(q);
-        });
-        if hit {
+        if run(
+            Op::Erase {
+                e: disc,
+                depth: 1.0,
+            },
+            matte,
+            scratch,
+        ) {
             bits |= AppliedFaults::MISSING_EXTREMITY;
         }
     }
@@ -314,9 +477,7 @@ pub fn apply(
                 continue;
             };
             let hole = Ellipse::new(cx, cy, a, b, angle);
-            if img.for_ellipse(matte, &hole, 1.0, |m, q| {
-                *m *= 1.0 - depth * hole.hard_coverage(q);
-            }) {
+            if run(Op::Erase { e: hole, depth }, matte, scratch) {
                 bits |= AppliedFaults::HOLES;
             }
         }
@@ -345,13 +506,7 @@ pub fn apply(
                 .fold(0.0f32, |s, f| s.max((f[0] - mx).abs()));
             let a = half.max(spread + 0.05 * body_h);
             let blob = Ellipse::new(mx + shift_x * a, my + shift_y * b, a, b, angle);
-            if img.for_ellipse(matte, &blob, 0.0, |m, q| {
-                let t = 1.0 - q;
-                if t > 0.0 {
-                    let g = t * t * (3.0 - 2.0 * t);
-                    *m += (1.0 - *m) * value * g;
-                }
-            }) {
+            if run(Op::Shadow { e: blob, value }, matte, scratch) {
                 bits |= AppliedFaults::SHADOW;
             }
         }
@@ -370,11 +525,7 @@ pub fn apply(
                 continue;
             };
             let blob = Ellipse::new(cx, cy, a, b, angle);
-            if img.for_ellipse(matte, &blob, 1.0, |m, q| {
-                // Flat top, soft rim over the outer quarter of the radius.
-                let g = ((1.0 - q.sqrt()) * 4.0).clamp(0.0, 1.0);
-                *m += (1.0 - *m) * value * g;
-            }) {
+            if run(Op::Blob { e: blob, value }, matte, scratch) {
                 bits |= AppliedFaults::FALSE_POSITIVES;
             }
         }
@@ -382,18 +533,19 @@ pub fn apply(
 
     if profile.blur_radius > 0 {
         let r = (profile.blur_radius as usize).min(w.max(h));
-        box_blur(matte, w, h, r, scratch);
+        run(Op::Blur { r }, matte, scratch);
         bits |= AppliedFaults::BLUR;
     }
 
     let sigma = profile.noise_sigma;
     if sigma.is_finite() && sigma > 0.0 {
-        add_noise(matte, sigma, rng);
+        let lanes = noise_lanes(rng);
+        run(Op::Noise { sigma, lanes }, matte, scratch);
         bits |= AppliedFaults::NOISE;
     }
 
     if chance(rng, profile.misexposed) {
-        flood(matte, img, rng);
+        run(Op::Flood(FloodDraw::new(rng)), matte, scratch);
         bits |= AppliedFaults::MISEXPOSED;
     }
 
@@ -418,7 +570,7 @@ fn finite2(p: &[f32; 2]) -> bool {
 }
 
 /// A rotated ellipse in pixel coordinates.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Ellipse {
     cx: f32,
     cy: f32,
@@ -440,6 +592,20 @@ impl Ellipse {
             b: fix(b),
             cos: angle.cos(),
             sin: angle.sin(),
+        }
+    }
+
+    /// The same ellipse on the image scaled by `sx`, `sy` (pixel centres mapped as
+    /// `x' = (x + 0.5) s - 0.5`; the axes grow by the mean scale, the two being equal
+    /// up to rounding of the image size).
+    fn scaled(&self, sx: f32, sy: f32) -> Ellipse {
+        let s = 0.5 * (sx + sy);
+        Ellipse {
+            cx: (self.cx + 0.5) * sx - 0.5,
+            cy: (self.cy + 0.5) * sy - 0.5,
+            a: self.a * s,
+            b: self.b * s,
+            ..*self
         }
     }
 
@@ -671,21 +837,29 @@ fn row_sum_running(src: &[f32], dst: &mut [f32], r: usize) {
     }
 }
 
+/// Lanes of [`add_noise`].
+const NOISE_LANES: usize = 8;
+
+/// The seeds of [`add_noise`]'s lanes, drawn from `rng`.
+fn noise_lanes(rng: &mut Rng) -> [u32; NOISE_LANES] {
+    let mut state = [0u32; NOISE_LANES];
+    for s in &mut state {
+        // Any nonzero state is a full-period xorshift32.
+        *s = rng.random::<u32>() | 1;
+    }
+    state
+}
+
 /// Add noise of standard deviation `sigma` to every pixel and clamp to [0, 1].
 ///
 /// The generator is eight xorshift32 lanes seeded from `rng` (shifts and xors only, so
 /// the loop vectorises): each pixel takes one lane's next value and sums its four
 /// bytes (Irwin-Hall of four uniforms: mean 510, standard deviation
 /// `sqrt(4 * (256^2 - 1) / 12)` = 147.8), centred and scaled to `sigma`.
-fn add_noise(matte: &mut [f32], sigma: f32, rng: &mut Rng) {
+fn add_noise(matte: &mut [f32], sigma: f32, lanes: [u32; NOISE_LANES]) {
     const MEAN: f32 = 510.0;
-    const LANES: usize = 8;
     let scale = sigma / 147.800_54;
-    let mut state = [0u32; LANES];
-    for s in &mut state {
-        // Any nonzero state is a full-period xorshift32.
-        *s = rng.random::<u32>() | 1;
-    }
+    let mut state = lanes;
     let step = |x: &mut u32| {
         *x ^= *x << 13;
         *x ^= *x >> 17;
@@ -693,7 +867,7 @@ fn add_noise(matte: &mut [f32], sigma: f32, rng: &mut Rng) {
         let h = *x;
         ((h & 0xff) + ((h >> 8) & 0xff) + ((h >> 16) & 0xff) + (h >> 24)) as f32 - MEAN
     };
-    let mut chunks = matte.chunks_exact_mut(LANES);
+    let mut chunks = matte.chunks_exact_mut(NOISE_LANES);
     for chunk in &mut chunks {
         for (m, x) in chunk.iter_mut().zip(state.iter_mut()) {
             *m = (*m + step(x) * scale).clamp(0.0, 1.0);
@@ -704,15 +878,44 @@ fn add_noise(matte: &mut [f32], sigma: f32, rng: &mut Rng) {
     }
 }
 
+/// A mis-exposure's draw, in shares of the image (so it holds at any resolution).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FloodDraw {
+    level: f32,
+    gx: f32,
+    gy: f32,
+    side: u32,
+    band: f32,
+}
+
+impl FloodDraw {
+    fn new(rng: &mut Rng) -> FloodDraw {
+        let level = uniform(rng, 0.65, 0.95);
+        let gx = uniform(rng, -0.15, 0.15);
+        let gy = uniform(rng, -0.15, 0.15);
+        let side = rng.random_range(0..4u32);
+        let band = uniform(rng, 0.0, 0.3);
+        FloodDraw {
+            level,
+            gx,
+            gy,
+            side,
+            band,
+        }
+    }
+}
+
 /// Flood the image (mis-exposure): outside a band of 0-30 % along a random side, every
 /// pixel is raised to at least a level of 0.6-1.0 that varies linearly across the
 /// image.
-fn flood(matte: &mut [f32], img: Image, rng: &mut Rng) {
-    let level = uniform(rng, 0.65, 0.95);
-    let gx = uniform(rng, -0.15, 0.15);
-    let gy = uniform(rng, -0.15, 0.15);
-    let side = rng.random_range(0..4u32);
-    let band = uniform(rng, 0.0, 0.3);
+fn flood(matte: &mut [f32], img: Image, f: &FloodDraw) {
+    let FloodDraw {
+        level,
+        gx,
+        gy,
+        side,
+        band,
+    } = *f;
     let (w, h) = (img.w as f32, img.h as f32);
     // The flooded box is `bx..ex` by `by..ey`: the image less the band on `side`
     // (0 left, 1 top, 2 right, 3 bottom).

@@ -4,7 +4,9 @@
 //! SDK will at inference: the person is found in a coarse PVH of the whole volume, a
 //! subject-centred box is taken around it (with jitter), and the 32^3 input PVH is
 //! built from the faulty mattes. The truth is the body's own occupancy on the same box
-//! at 64^3 (and 128^3), and the joints in the box's frame.
+//! at 64^3 (and 128^3), and the joints in the box's frame. The native PVH, when asked
+//! for, is the hull of the same scene filmed again at the cameras' full resolution with
+//! the same faults ([`crate::faults::FaultLog`]), as the paper's reference volume is.
 
 use nalgebra::{Point3, Rotation3, Vector3};
 use pvhpose::front::{FrontEnd, FrontOptions};
@@ -15,7 +17,7 @@ use pvhpose::{MatteView, Rig};
 use rand::RngExt;
 
 use crate::body::{BodyModel, PosedBody};
-use crate::faults::{self, AppliedFaults, FaultContext, FaultProfile};
+use crate::faults::{self, AppliedFaults, FaultContext, FaultLog, FaultProfile};
 use crate::library::{Clip, Split};
 use crate::retarget::Motion26;
 use crate::rng::rng_for;
@@ -103,10 +105,16 @@ pub struct SampleConfig {
     pub input_res: usize,
     /// Truth resolutions, among 32, 64 and 128.
     pub truth_res: Vec<usize>,
-    /// Resolutions of the native PVH (among 64 and 128): the hull of the sample's mattes
-    /// (as the engine reads them: faulty, at `matte_scale`) built on the same box; none
-    /// by default.
+    /// Resolutions of the native PVH (among 64 and 128): the hull of the sample's views
+    /// (faulty, without the ones the engine leaves out) built on the same box; none by
+    /// default.
     pub native_res: Vec<usize>,
+    /// The native PVH's mattes: `Some(s)` films the same scene again at `s` of the rig's
+    /// resolution (1: the cameras' full resolution, the paper's reference) with the same
+    /// faults ([`FaultLog::replay`]); `None` builds it from the sample's own mattes (at
+    /// `matte_scale`). The second film is made only when a native PVH is asked for or
+    /// mattes are kept ([`Sample::native_mattes`]).
+    pub native_matte_scale: Option<f64>,
     /// Segmentation faults.
     pub faults: FaultProfile,
     /// Uniform jitter of the box centre on each axis, metres (the located centre moves
@@ -153,6 +161,9 @@ impl SampleConfig {
         };
         finite_pos("matte_scale", self.matte_scale, 0.0, 4.0)?;
         finite_pos("edge", self.edge, 0.0, 100.0)?;
+        if let Some(v) = self.native_matte_scale {
+            finite_pos("native_matte_scale", v, 0.0, 4.0)?;
+        }
         if !(self.placement_radius.is_finite() && (0.0..=100.0).contains(&self.placement_radius)) {
             return Err(Error::arg(
                 "placement_radius",
@@ -210,6 +221,7 @@ impl Default for SampleConfig {
             input_res: 32,
             truth_res: vec![64],
             native_res: Vec::new(),
+            native_matte_scale: None,
             faults: FaultProfile::realistic(),
             jitter: 0.05,
             placement_radius: 1.0,
@@ -251,8 +263,15 @@ pub struct Sample {
     pub faults: Vec<u16>,
     /// The rendered (faulty) mattes, kept only when asked (previews).
     pub mattes: Option<Vec<Vec<f32>>>,
+    /// The native PVH's own mattes ([`SampleConfig::native_matte_scale`], cameras of
+    /// [`Generator::native_rig`]), kept only when asked; the views in
+    /// [`Sample::left_out`] are not filmed (all 0).
+    pub native_mattes: Option<Vec<Vec<f32>>>,
     /// Per camera, whether it was absent this frame (its matte rendered but not used).
     pub absent: Vec<bool>,
+    /// Per camera, whether the engine leaves its view out this frame: absent, or failed
+    /// the front end's screen (lit all over, dark while others see someone).
+    pub left_out: Vec<bool>,
     /// The props in the scene.
     pub props: Vec<crate::props::PropKind>,
     /// Whether the pose is an augmented one.
@@ -321,14 +340,55 @@ pub struct Generator {
     split: Split,
     seed: u64,
     front: FrontEnd,
+    native: Option<NativeFilm>,
+}
+
+/// The cameras the native PVH's mattes are filmed with, and its hull builder.
+struct NativeFilm {
+    rig: Rig,
+    rays: Vec<RayTable>,
+    front: FrontEnd,
 }
 
 /// Per-worker buffers.
 pub struct Scratch {
     front: FrontEnd,
     mattes: Vec<Vec<f32>>,
+    native_mattes: Vec<Vec<f32>>,
+    logs: Vec<FaultLog>,
     fault_scratch: Vec<f32>,
     prop_scratch: Vec<f32>,
+}
+
+/// One matte buffer per camera of `rig`.
+fn matte_buffers(rig: &Rig) -> Vec<Vec<f32>> {
+    rig.cameras()
+        .iter()
+        .map(|c| vec![0.0; c.width() as usize * c.height() as usize])
+        .collect()
+}
+
+/// The views of `mattes` (one per camera of `rig`, each its camera's size), those in
+/// `left_out` absent: how a sample's mattes ([`Sample::mattes`], with
+/// [`Sample::absent`]; [`Sample::native_mattes`], with [`Sample::left_out`]) are read.
+pub fn views_of<'m>(
+    rig: &Rig,
+    mattes: &'m [Vec<f32>],
+    left_out: &[bool],
+) -> Result<Vec<MatteView<'m>>> {
+    Ok(rig
+        .cameras()
+        .iter()
+        .zip(mattes)
+        .zip(left_out)
+        .map(|((c, m), gone)| {
+            if *gone {
+                Ok(MatteView::absent())
+            } else {
+                MatteView::f32(m, c.width(), c.height(), c.width() as usize)
+            }
+        })
+        .collect::<pvhpose::Result<_>>()?)
 }
 
 impl Generator {
@@ -362,6 +422,7 @@ impl Generator {
                 format!("no clip of the library belongs to `{}`", split.name()),
             ));
         }
+        let full = rig;
         let rig = rig.resized(config.matte_scale)?;
         let rays = rig.cameras().iter().map(RayTable::new).collect();
         let mut weights = Vec::new();
@@ -378,18 +439,25 @@ impl Generator {
             .map(Subject::new)
             .collect::<Result<Vec<_>>>()?;
         // The SDK's front half as the engine runs it, on this worker's thread.
-        let front = FrontEnd::new(
-            &rig,
-            FrontOptions {
-                combine: config.combine,
-                locate: LocateOptions {
-                    box_edge: config.edge,
-                    ..Default::default()
-                },
-                input_res: config.input_res,
-                threads: 1,
+        let front_options = FrontOptions {
+            combine: config.combine,
+            locate: LocateOptions {
+                box_edge: config.edge,
+                ..Default::default()
             },
-        )?;
+            input_res: config.input_res,
+            threads: 1,
+        };
+        let front = FrontEnd::new(&rig, front_options)?;
+        let native = match config.native_matte_scale {
+            Some(s) => {
+                let rig = full.resized(s)?;
+                let rays = rig.cameras().iter().map(RayTable::new).collect();
+                let front = FrontEnd::new(&rig, front_options)?;
+                Some(NativeFilm { rig, rays, front })
+            }
+            None => None,
+        };
         Ok(Generator {
             rig,
             rays,
@@ -400,7 +468,14 @@ impl Generator {
             split,
             seed,
             front,
+            native,
         })
+    }
+
+    /// The rig the native PVH's mattes are filmed with, when it has its own
+    /// ([`SampleConfig::native_matte_scale`]).
+    pub fn native_rig(&self) -> Option<&Rig> {
+        self.native.as_ref().map(|n| &n.rig)
     }
 
     /// The rig as rendered (resized).
@@ -427,12 +502,13 @@ impl Generator {
     pub fn scratch(&self) -> Scratch {
         Scratch {
             front: self.front.clone(),
-            mattes: self
-                .rig
-                .cameras()
-                .iter()
-                .map(|c| vec![0.0; c.width() as usize * c.height() as usize])
-                .collect(),
+            mattes: matte_buffers(&self.rig),
+            native_mattes: self
+                .native
+                .as_ref()
+                .map(|n| matte_buffers(&n.rig))
+                .unwrap_or_default(),
+            logs: vec![FaultLog::default(); self.rig.len()],
             fault_scratch: Vec::new(),
             prop_scratch: Vec::new(),
         }
@@ -445,7 +521,16 @@ impl Generator {
                 .mattes
                 .iter()
                 .zip(self.rig.cameras())
-                .all(|(m, c)| m.len() == c.width() as usize * c.height() as usize);
+                .all(|(m, c)| m.len() == c.width() as usize * c.height() as usize)
+            && scratch.logs.len() == self.rig.len()
+            && self.native.as_ref().is_none_or(|n| {
+                scratch.native_mattes.len() == n.rig.len()
+                    && scratch
+                        .native_mattes
+                        .iter()
+                        .zip(n.rig.cameras())
+                        .all(|(m, c)| m.len() == c.width() as usize * c.height() as usize)
+            });
         if !sizes_fit {
             return Err(Error::arg(
                 "scratch",
@@ -573,33 +658,22 @@ impl Generator {
                 body_height_px: if height.is_finite() { height } else { 0.0 },
             };
             let mut frng = rng_for(self.seed, &[self.split.id(), index, 1000 + k as u64]);
-            let f: AppliedFaults = faults::apply(
+            let f: AppliedFaults = faults::apply_logged(
                 &self.config.faults,
                 &mut frng,
                 &ctx,
                 m,
                 &mut scratch.fault_scratch,
+                &mut scratch.logs[k],
             );
             applied.push(f.bits);
         }
 
         // Find the person as the engine will.
-        let views: Vec<MatteView> = self
-            .rig
-            .cameras()
-            .iter()
-            .zip(&scratch.mattes)
-            .zip(&absent)
-            .map(|((c, m), gone)| {
-                if *gone {
-                    Ok(MatteView::absent())
-                } else {
-                    MatteView::f32(m, c.width(), c.height(), c.width() as usize)
-                }
-            })
-            .collect::<pvhpose::Result<_>>()?;
+        let views = views_of(&self.rig, &scratch.mattes, &absent)?;
         // Without the views that failed (a camera lit all over...), as the engine does.
         let views = scratch.front.screen(&views).into_owned();
+        let left_out: Vec<bool> = views.iter().map(MatteView::is_absent).collect();
         let found = scratch.front.find(&views)?;
         let pelvis = Point3::new(world[0][0] as f64, world[0][1] as f64, world[0][2] as f64);
         let nearest = self
@@ -631,9 +705,37 @@ impl Generator {
             body.occupancy(g, v);
             Ok(())
         })?;
-        let native = volumes(&self.config.native_res, &|g, v| {
-            Ok(self.front.build_input(g, &views, v)?)
-        })?;
+        // The native PVH's own film: the same scene, cameras and faults at its scale.
+        let film_native = !self.config.native_res.is_empty() || keep_mattes;
+        let native_views = match &self.native {
+            Some(n) if film_native => {
+                for (k, cam) in n.rig.cameras().iter().enumerate() {
+                    let m = &mut scratch.native_mattes[k];
+                    if left_out[k] {
+                        m.fill(0.0);
+                        continue;
+                    }
+                    body.silhouette(cam, &n.rays[k], m);
+                    crate::props::film(&props, cam, &n.rays[k], m, &mut scratch.prop_scratch);
+                    scratch.logs[k].replay(
+                        cam.width(),
+                        cam.height(),
+                        m,
+                        &mut scratch.fault_scratch,
+                    );
+                }
+                Some(views_of(&n.rig, &scratch.native_mattes, &left_out)?)
+            }
+            _ => None,
+        };
+        let native = match (&self.native, &native_views) {
+            (Some(n), Some(nv)) => volumes(&self.config.native_res, &|g, v| {
+                Ok(n.front.build_input(g, nv, v)?)
+            })?,
+            _ => volumes(&self.config.native_res, &|g, v| {
+                Ok(self.front.build_input(g, &views, v)?)
+            })?,
+        };
         let mut joints: Pose = [[0.0; 3]; NUM_JOINTS];
         for (o, w) in joints.iter_mut().zip(world.iter()) {
             let l = grid.world_to_grid(&Point3::new(w[0] as f64, w[1] as f64, w[2] as f64));
@@ -653,7 +755,10 @@ impl Generator {
             located,
             faults: applied,
             mattes: keep_mattes.then(|| scratch.mattes.clone()),
+            native_mattes: (keep_mattes && native_views.is_some())
+                .then(|| scratch.native_mattes.clone()),
             absent,
+            left_out,
             props: props.iter().map(|p| p.kind).collect(),
             augmented,
         })

@@ -10,7 +10,7 @@
 //! | `truth64_index.npy` | uint32 (nnz,) | flat `[z][y][x]` index of each non-zero truth voxel |
 //! | `truth64_value.npy` | uint8 (nnz,) | its occupancy x 255 |
 //! | `truth128_*.npy` | as above | when 128^3 truth was asked for |
-//! | `native64_*.npy`, `native128_*.npy` | as above | the native PVH: the hull of the sample's (faulty) mattes built at 64^3 / 128^3 on the same box, when asked for (the paper's reference volume) |
+//! | `native64_*.npy`, `native128_*.npy` | as above | the native PVH: the hull built at 64^3 / 128^3 on the same box from the same scene filmed again at the manifest's `native_matte_scale` of the rig's resolution (1: the cameras' full resolution) with the same faults, when asked for (the paper's reference volume) |
 //! | `absent.npy` | uint8 (S, cameras) | 1 where the camera was absent (only in sets with a scene: absent cameras, props or augmented poses) |
 //! | `props.npy`, `augmented.npy` | uint8 (S,) | props in the scene; 1 for an augmented pose (same condition) |
 //! | `joints.npy` | float32 (S, 26, 3) | joints in the box frame, metres (origin at the box centre, z up) |

@@ -1,7 +1,9 @@
 //! Segmentation faults on a synthetic silhouette: each fault alone does what its
 //! documentation says, presets and seeds behave, degenerate inputs do not panic.
 
-use pvhpose_synth::faults::{apply, AppliedFaults, FaultContext, FaultProfile};
+use pvhpose_synth::faults::{
+    apply, apply_logged, AppliedFaults, FaultContext, FaultLog, FaultProfile,
+};
 use pvhpose_synth::rng::rng_for;
 
 const W: u32 = 160;
@@ -630,4 +632,159 @@ fn timing_realistic_480x270() {
     for (name, profile) in parts {
         println!("  {name}: {:.3} ms", time(&profile));
     }
+}
+
+/// The body of [`body`] on the image `k` times larger (pixel `(x, y)` covers the small
+/// image's `(x / k, y / k)`).
+fn body_at(k: usize) -> Vec<f32> {
+    let (w, h) = (W as usize * k, H as usize * k);
+    let mut m = vec![0.0f32; w * h];
+    for y in Y0 * k..Y1 * k {
+        for x in X0 * k..X1 * k {
+            m[y * w + x] = 1.0;
+        }
+    }
+    m
+}
+
+/// The mean of each `k x k` block.
+fn shrink(m: &[f32], k: usize) -> Vec<f32> {
+    let (w, h) = (W as usize, H as usize);
+    let mut out = vec![0.0f32; w * h];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (x, y) = (i % w, i / w);
+        let mut s = 0.0;
+        for dy in 0..k {
+            for dx in 0..k {
+                s += m[(y * k + dy) * w * k + x * k + dx];
+            }
+        }
+        *o = s / (k * k) as f32;
+    }
+    out
+}
+
+/// A logged draw is the plain draw, bit for bit, and leaves the generator where the
+/// plain one does; replayed on the clean matte at its own size it remakes the faulty
+/// matte exactly.
+#[test]
+fn logged_faults_are_the_plain_faults_and_replay_exactly() {
+    for seed in 0..40 {
+        let (plain, bits) = run(&FaultProfile::harsh(), seed);
+        let mut m = body();
+        let (mut scratch, mut log) = (Vec::new(), FaultLog::default());
+        let mut rng = rng_for(seed, &[3]);
+        let logged = apply_logged(
+            &FaultProfile::harsh(),
+            &mut rng,
+            &ctx(),
+            &mut m,
+            &mut scratch,
+            &mut log,
+        );
+        assert_eq!(logged, bits, "seed {seed}");
+        assert!(m == plain, "seed {seed}: the logged draw differs");
+        let mut after = rng_for(seed, &[3]);
+        apply(
+            &FaultProfile::harsh(),
+            &mut after,
+            &ctx(),
+            &mut body(),
+            &mut scratch,
+        );
+        assert_eq!(
+            rand::RngExt::random::<u64>(&mut rng),
+            rand::RngExt::random::<u64>(&mut after)
+        );
+        assert_eq!(log.size(), (W, H));
+        let mut again = body();
+        log.replay(W, H, &mut again, &mut scratch);
+        assert!(again == plain, "seed {seed}: the replay differs");
+    }
+}
+
+/// Replayed on the same view filmed at 4x the resolution, each fault lands where it was
+/// drawn and as large: the 4x matte, averaged back to the small image, is the small
+/// faulty matte up to the edges the finer image draws more sharply (within a quarter of
+/// what the fault changed). Noise is left out
+/// (it is per pixel, drawn afresh at each resolution; averaging 16 pixels shrinks it).
+#[test]
+fn replayed_faults_land_in_the_same_place_at_another_resolution() {
+    let k = 4;
+    let faults = [
+        ("missing_extremity", only(|p| p.missing_extremity = 1.0)),
+        ("holes", only(|p| p.holes = (1.0, 4))),
+        ("shadow", only(|p| p.shadow = 1.0)),
+        ("false_positives", only(|p| p.false_positives = (1.0, 4))),
+        ("blur", only(|p| p.blur_radius = 2)),
+        ("misexposed", only(|p| p.misexposed = 1.0)),
+        ("drop_camera", only(|p| p.drop_camera = 1.0)),
+        (
+            "harsh less noise",
+            FaultProfile {
+                noise_sigma: 0.0,
+                ..FaultProfile::harsh()
+            },
+        ),
+    ];
+    for (name, profile) in faults {
+        let mut worst = 0.0f64;
+        for seed in 0..10 {
+            let mut small = body();
+            let (mut scratch, mut log) = (Vec::new(), FaultLog::default());
+            let mut rng = rng_for(seed, &[5]);
+            apply_logged(
+                &profile,
+                &mut rng,
+                &ctx(),
+                &mut small,
+                &mut scratch,
+                &mut log,
+            );
+            let mut big = body_at(k);
+            log.replay(W * k as u32, H * k as u32, &mut big, &mut scratch);
+            assert_valid(&big);
+            let back = shrink(&big, k);
+            let n = small.len() as f64;
+            let mean = small
+                .iter()
+                .zip(&back)
+                .map(|(a, b)| (a - b).abs() as f64)
+                .sum::<f64>()
+                / n;
+            let changed = small
+                .iter()
+                .zip(body())
+                .map(|(a, b)| (a - b).abs() as f64)
+                .sum::<f64>()
+                / n;
+            let mass = (sum(&back) - sum(&small)).abs() / sum(&small).max(1.0);
+            worst = worst.max(mean / changed.max(1e-9));
+            assert!(
+                mean <= 0.25 * changed && mass < 0.03,
+                "{name}, seed {seed}: mean |small - big averaged| {mean:.4} (the fault changed \
+                 {changed:.4}), mass differs by {:.1} %",
+                mass * 100.0
+            );
+        }
+        println!(
+            "{name}: the replay's error is at most {:.1} % of the fault",
+            worst * 100.0
+        );
+    }
+    // A replay onto a matte of the wrong size, or from an empty log, changes nothing.
+    let mut m = body_at(2);
+    let before = m.clone();
+    FaultLog::default().replay(W * 2, H * 2, &mut m, &mut Vec::new());
+    let (mut log, mut scratch) = (FaultLog::default(), Vec::new());
+    apply_logged(
+        &only(|p| p.drop_camera = 1.0),
+        &mut rng_for(1, &[1]),
+        &ctx(),
+        &mut body(),
+        &mut scratch,
+        &mut log,
+    );
+    log.replay(W * 3, H * 2, &mut m, &mut scratch);
+    assert!(m == before);
 }

@@ -358,3 +358,99 @@ fn the_native_pvh_is_written_beside_the_truth() {
     }
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// The native PVH from the cameras' full resolution: the scene filmed again at 1920x1080
+/// with the same faults, the engine's own film (input, truth, joints) unchanged; each
+/// full-resolution matte, averaged back to the engine's 480x270, is the engine's matte
+/// (the faults landed in the same place), the views the engine left out are left out,
+/// and the hull built from the finer mattes is the same hull with a sharper rim.
+#[test]
+fn the_native_pvh_films_the_scene_again_at_full_resolution() {
+    let rig = rigs::preset("ring8").unwrap();
+    let s = Sources {
+        roots: vec![data("mocap"), data("mocap-extra")],
+        rules: Default::default(),
+    };
+    let clips = load_sources(&s, Split::TestHard).unwrap().clips;
+    let config = SampleConfig {
+        truth_res: vec![128],
+        native_res: vec![128],
+        scene: Scene::hard(),
+        ..Default::default()
+    };
+    let full = SampleConfig {
+        native_matte_scale: Some(1.0),
+        ..config.clone()
+    };
+    let quarter = Generator::new(&rig, clips.clone(), Split::TestHard, 2, config).unwrap();
+    let gen = Generator::new(&rig, clips, Split::TestHard, 2, full).unwrap();
+    let native_rig = gen.native_rig().expect("a native film");
+    assert_eq!(native_rig.cameras()[0].width(), 1920);
+    let (mut sq, mut sf) = (quarter.scratch(), gen.scratch());
+    let iou = |a: &[f32], b: &[f32]| {
+        let (mut i, mut u) = (0, 0);
+        for (x, y) in a.iter().zip(b) {
+            let (x, y) = (*x >= 0.5, *y >= 0.5);
+            i += usize::from(x && y);
+            u += usize::from(x || y);
+        }
+        i as f64 / u.max(1) as f64
+    };
+    let (mut iou_q, mut iou_f, mut iou_qf, mut left_out) = (0.0, 0.0, 0.0, 0);
+    let (mut solid_q, mut solid_f) = (0, 0);
+    let n = 8;
+    for i in 0..n {
+        let q = quarter.make(i, &mut sq, true).unwrap();
+        let f = gen.make(i, &mut sf, true).unwrap();
+        assert!(q.native_mattes.is_none());
+        assert!(
+            q.input == f.input && q.truth == f.truth && q.mattes == f.mattes,
+            "sample {i}: the engine's film is unchanged"
+        );
+        assert_eq!(q.left_out, f.left_out);
+        let (small, big) = (q.mattes.unwrap(), f.native_mattes.unwrap());
+        for (k, cam) in gen.rig().cameras().iter().enumerate() {
+            let (w, h) = (cam.width() as usize, cam.height() as usize);
+            let b = &big[k];
+            assert_eq!(b.len(), w * h * 16);
+            if f.left_out[k] {
+                left_out += 1;
+                assert!(b.iter().all(|v| *v == 0.0), "a left-out view is not filmed");
+                continue;
+            }
+            let mut diff = 0.0f64;
+            for y in 0..h {
+                for x in 0..w {
+                    let mut s = 0.0f32;
+                    for dy in 0..4 {
+                        s += b[(4 * y + dy) * 4 * w + 4 * x..][..4].iter().sum::<f32>();
+                    }
+                    diff += (s / 16.0 - small[k][y * w + x]).abs() as f64;
+                }
+            }
+            let diff = diff / (w * h) as f64;
+            // The silhouettes' edges and the per-pixel noise (averaged over 16 pixels
+            // at full resolution) are all that differ.
+            assert!(
+                diff < 0.03,
+                "sample {i} camera {k}: mean |difference| {diff:.4}"
+            );
+        }
+        iou_q += iou(&q.native[0], &q.truth[0]) / n as f64;
+        iou_f += iou(&f.native[0], &f.truth[0]) / n as f64;
+        iou_qf += iou(&q.native[0], &f.native[0]) / n as f64;
+        let solid = |v: &[f32]| v.iter().filter(|x| **x >= 0.5).count();
+        solid_q += solid(&q.native[0]);
+        solid_f += solid(&f.native[0]);
+    }
+    println!(
+        "at 128^3: IoU with the body of the native PVH from 480x270 {iou_q:.4}, from \
+         1920x1080 {iou_f:.4}, with each other {iou_qf:.4}; voxels >= 0.5: {solid_q} and \
+         {solid_f}; {left_out} views left out"
+    );
+    assert!(left_out > 0, "test-hard leaves views out");
+    // The same hull, drawn more sharply: a soft 480x270 edge (each pixel 4x4 of the
+    // camera's) multiplied over the views erodes the hull's rim, the sharp one does not.
+    assert!(iou_qf > 0.85, "{iou_qf}");
+    assert!(solid_f > solid_q, "{solid_f} vs {solid_q}");
+}
