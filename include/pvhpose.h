@@ -393,6 +393,13 @@ pvh_status pvh_engine_options_set_ort_library(struct pvh_engine_options *options
 // `options` is NULL or live settings used by no other thread now.
 pvh_status pvh_engine_options_set_smoothing(struct pvh_engine_options *options, bool smoothing);
 
+// Whether each track keeps its left and right (on by default): a pose the network reads
+// as the person's mirror image is given the track's labelling back.
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_keep_facing(struct pvh_engine_options *options, bool keep_facing);
+
 // Most people processed per frame, largest first (1 to 64).
 //
 // # Safety

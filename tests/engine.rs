@@ -6,6 +6,7 @@
 use nalgebra::Point3;
 use pvhpose::backend::{BackendKind, BackendOptions};
 use pvhpose::engine::{Engine, EngineOptions, Frame};
+use pvhpose::facing::swap_sides;
 use pvhpose::skeleton::Pose;
 use pvhpose::{Error, MatteView};
 use pvhpose_synth::dataset;
@@ -85,6 +86,49 @@ fn held_out_clip_within_the_model_card_bound_with_stable_tracks() {
     let p = engine.process(&Frame::new(&v)).unwrap();
     assert_ne!(p[0].track_id, ids[0]);
     assert_eq!(p[0].frames_tracked, 1);
+}
+
+#[test]
+fn each_track_keeps_its_left_and_right_and_a_clip_read_right_is_left_as_read() {
+    let (gen, samples) = clip_frames(10);
+    let opts = EngineOptions {
+        smoothing: false,
+        ..EngineOptions::default()
+    };
+    assert!(opts.keep_facing, "on by default");
+    let mut on = Engine::new(gen.rig(), opts.clone()).unwrap();
+    let mut off = Engine::new(
+        gen.rig(),
+        EngineOptions {
+            keep_facing: false,
+            ..opts
+        },
+    )
+    .unwrap();
+    for (t, s) in samples.iter().enumerate() {
+        let v = views(&gen, s);
+        let a = on.process(&Frame::new(&v)).unwrap()[0].clone();
+        let b = &off.process(&Frame::new(&v)).unwrap()[0];
+        assert_eq!(
+            a.joints_raw, b.joints_raw,
+            "frame {t}: the same network pose"
+        );
+        assert_eq!(
+            a.joints, a.joints_tracked,
+            "smoothing off: the tracked pose"
+        );
+        let expect = if a.sides_swapped {
+            swap_sides(&a.joints_raw)
+        } else {
+            a.joints_raw
+        };
+        assert_eq!(a.joints_tracked, expect, "frame {t}");
+        assert!(!b.sides_swapped && b.joints_tracked == b.joints_raw && b.joints == b.joints_raw);
+        // The network reads this held-out clip the right way round in every frame
+        // (its error is within the model card's bound): nothing is swapped.
+        assert!(!a.sides_swapped, "frame {t}");
+        assert!(mpjpe_mm(&a.joints, &s.joints_world) < 2.0 * MPJPE_BOUND_MM);
+    }
 }
 
 #[test]

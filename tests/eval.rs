@@ -262,6 +262,8 @@ fn agrees_with_evaluate_py_on_the_same_held_out_frames() {
         models: models(),
         // The native PVH from the engine's own mattes: at x1 it is the engine's input.
         native_scale: None,
+        // evaluate.py reads each frame alone: the network's own labelling.
+        keep_facing: false,
         ..EvalConfig::model_card(Split::TestUnseen, 1)
     };
     let report = eval::run(&cfg, &mut |_, _| {}).expect("eval runs");
@@ -427,6 +429,10 @@ fn test_hard_runs_through_the_engine_with_every_new_measure() {
     // of the same views than the engine's input, so at 32^3 the same hull, not the same
     // values.
     assert_eq!(report.native_matte_scale, 1.0);
+    assert!(
+        report.keep_facing,
+        "tracks keep their left and right by default"
+    );
     assert!(row.native_mse_tricubic_e3 > 0.0);
     assert!(
         (0.8..1.0).contains(&row.native_iou_tricubic),

@@ -224,6 +224,25 @@ pub unsafe extern "C" fn pvh_engine_options_set_smoothing(
     }
 }
 
+/// Whether each track keeps its left and right (on by default): a pose the network reads
+/// as the person's mirror image is given the track's labelling back.
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_keep_facing(
+    options: *mut pvh_engine_options,
+    keep_facing: bool,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.keep_facing = keep_facing;
+            Ok(())
+        })
+    }
+}
+
 /// Most people processed per frame, largest first (1 to 64).
 ///
 /// # Safety
@@ -392,6 +411,7 @@ mod tests {
                     "full_search_every",
                 ),
                 (pvh_engine_options_set_tolerate(o, 2), "tolerate"),
+                (pvh_engine_options_set_keep_facing(o, false), "keep_facing"),
             ] {
                 assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
             }
@@ -399,6 +419,7 @@ mod tests {
             assert_eq!((*o).options.locate.min_support, 0.5);
             assert_eq!((*o).options.locate.max_volume, 2.0);
             assert_eq!((*o).options.full_search_every, 3);
+            assert!(!(*o).options.keep_facing);
             assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
             pvh_engine_options_set_tolerate(o, 0);
             assert_eq!((*o).options.combine, sdk::Combine::Product);

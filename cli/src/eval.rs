@@ -158,6 +158,9 @@ pub struct EvalConfig {
     pub native_scale: Option<f64>,
     /// Frame rate of the sequences.
     pub fps: f64,
+    /// Each track keeps its left and right ([`EngineOptions::keep_facing`]); the raw
+    /// measures are of the network's pose in the track's labelling.
+    pub keep_facing: bool,
     /// Threads for the data engine, the PVH and the networks.
     pub threads: usize,
     /// Where to leave a scene per split for `pvhpose view` (`DIR/<split>/`: the first
@@ -190,6 +193,7 @@ impl EvalConfig {
             matte_scale: None,
             native_scale: Some(1.0),
             fps: 30.0,
+            keep_facing: true,
             threads: 2,
             scene: None,
         }
@@ -417,6 +421,8 @@ pub struct Report {
     pub faults: String,
     /// Fraction of the rig's resolution the native PVH's mattes were filmed at.
     pub native_matte_scale: f64,
+    /// Whether tracks kept their left and right ([`EvalConfig::keep_facing`]).
+    pub keep_facing: bool,
     /// Frames per split.
     pub frames: usize,
     /// The splits.
@@ -558,15 +564,6 @@ fn round2(v: f64) -> f64 {
 fn over(per_frame: &[Option<f64>], mm: f64) -> f64 {
     let found: Vec<f64> = per_frame.iter().flatten().copied().collect();
     found.iter().filter(|e| **e > mm).count() as f64 / found.len().max(1) as f64
-}
-
-/// `pose` with the joints' left and right labels exchanged (no geometric change).
-fn swap_labels(pose: &Pose) -> Pose {
-    let mut out = *pose;
-    for (j, o) in out.iter_mut().enumerate() {
-        *o = pose[pvhpose::skeleton::MIRROR[j]];
-    }
-    out
 }
 
 impl RowState {
@@ -738,9 +735,14 @@ fn process_frame(
     }
     row.per_frame_quality
         .push(Some((person.quality as f64 * 1e4).round() / 1e4));
-    let raw = PoseFrame::of(&person.joints_raw, &s.joints_world);
+    // The raw pose is the network's in its track's labelling (as given to users with
+    // smoothing off); with keep_facing off, the network's own.
+    let raw = PoseFrame::of(&person.joints_tracked, &s.joints_world);
     row.raw.add(&raw);
-    let swapped = metrics::mpjpe(&swap_labels(&person.joints_raw), &s.joints_world);
+    let swapped = metrics::mpjpe(
+        &pvhpose::facing::swap_sides(&person.joints_tracked),
+        &s.joints_world,
+    );
     row.lr_swapped += usize::from(swapped < raw.mpjpe);
     row.best_labelling += swapped.min(raw.mpjpe);
     row.per_frame.push(Some(round2(raw.mpjpe * 1000.0)));
@@ -861,6 +863,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                             ..Default::default()
                         },
                         smoothing: with_lstm,
+                        keep_facing: cfg.keep_facing,
                         threads: cfg.threads,
                         locate: pvhpose::locate::LocateOptions {
                             box_edge: edge,
@@ -1019,6 +1022,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         models: cfg.models.display().to_string(),
         faults: cfg.faults.clone(),
         native_matte_scale: native_scale.unwrap_or(matte_scale),
+        keep_facing: cfg.keep_facing,
         frames: cfg.frames,
         splits: infos,
         rows,
@@ -1161,14 +1165,19 @@ pub fn markdown(r: &Report) -> String {
         })
         .collect();
     o += &format!(
-        "{} on {}: {} frames of {}; faults {}; models {}; motion {}.\n\n",
+        "{} on {}: {} frames of {}; faults {}; models {}; motion {}; {}.\n\n",
         r.tool,
         r.rig,
         r.frames,
         splits.join(", "),
         r.faults,
         r.models,
-        r.mocap
+        r.mocap,
+        if r.keep_facing {
+            "tracks keep their left and right (raw = the network's pose in the track's labelling)"
+        } else {
+            "left and right as the network reads each frame"
+        }
     );
     o += "MPJPE: mean per-joint position error, mm (26 joints; H36M-17: the Human3.6M 17-joint \
           subset). PA: after per-frame similarity (Umeyama) alignment. PCK: % of the 26 joints \

@@ -60,6 +60,10 @@ pub struct EvalArgs {
     /// --matte-scale value: the engine's own mattes, cheaper).
     #[arg(long, default_value_t = 1.0)]
     native_scale: f64,
+    /// Each track keeps its left and right (on), or the network's labelling is taken
+    /// frame by frame (off).
+    #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
+    keep_facing: bool,
     /// Threads.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -111,6 +115,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         matte_scale: a.matte_scale,
         native_scale: Some(a.native_scale),
         fps: a.fps,
+        keep_facing: a.keep_facing,
         threads: a.threads,
         scene: None,
     };

@@ -47,7 +47,7 @@ fn parse_bodies(s: &str) -> Result<Bodies, String> {
     s.parse().map_err(|e: pvhpose_synth::Error| e.to_string())
 }
 
-fn parse_on_off(s: &str) -> Result<bool, String> {
+pub fn parse_on_off(s: &str) -> Result<bool, String> {
     match s {
         "on" => Ok(true),
         "off" => Ok(false),

@@ -223,6 +223,7 @@ pub fn person_json(p: &Person) -> Value {
         "frames_tracked": p.frames_tracked,
         "joints": p.joints,
         "joints_raw": p.joints_raw,
+        "sides_swapped": p.sides_swapped,
         "joints_smoothed": p.joints_smoothed,
         "quality": p.quality,
         "joint_quality": p.joint_quality,

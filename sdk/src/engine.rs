@@ -79,6 +79,9 @@ pub struct EngineOptions {
     pub backend: BackendOptions,
     /// Temporal smoothing by the LSTM (per track).
     pub smoothing: bool,
+    /// Keep each track's left and right ([`crate::facing`]): a pose the network reads as
+    /// the person's mirror image is given the track's labelling back, before the LSTM.
+    pub keep_facing: bool,
     /// Threads for the PVH and the subject search (the engine's own team, the calling
     /// thread included).
     pub threads: usize,
@@ -111,6 +114,7 @@ impl Default for EngineOptions {
             models: Models::Bundled,
             backend: BackendOptions::default(),
             smoothing: true,
+            keep_facing: true,
             threads: front.threads,
             combine: front.combine,
             locate: front.locate,
@@ -173,10 +177,17 @@ pub struct Person {
     pub track_id: u64,
     /// Frames this track has been seen in, this one included.
     pub frames_tracked: u64,
-    /// The engine's estimate: the smoothed pose when smoothing is on, else the raw one.
+    /// The engine's estimate: the smoothed pose when smoothing is on, else
+    /// [`Person::joints_tracked`].
     pub joints: Pose,
     /// The autoencoder's pose, world metres.
     pub joints_raw: Pose,
+    /// The autoencoder's pose in its track's left/right labelling (with
+    /// [`EngineOptions::keep_facing`]; else [`Person::joints_raw`]).
+    pub joints_tracked: Pose,
+    /// Whether [`Person::joints_tracked`] is [`Person::joints_raw`] with left and right
+    /// exchanged.
+    pub sides_swapped: bool,
     /// The LSTM's pose, world metres (None with smoothing off).
     pub joints_smoothed: Option<Pose>,
     /// How far the views back [`Person::joints`], in [0, 1]: the silhouette support of
@@ -343,6 +354,8 @@ impl Engine {
                     frames_tracked: 0,
                     joints: [[0.0; 3]; NUM_JOINTS],
                     joints_raw: [[0.0; 3]; NUM_JOINTS],
+                    joints_tracked: [[0.0; 3]; NUM_JOINTS],
+                    sides_swapped: false,
                     joints_smoothed: None,
                     quality: 0.0,
                     joint_quality: [0.0; NUM_JOINTS],
@@ -604,6 +617,8 @@ impl Engine {
             *out = [w.x as f32, w.y as f32, w.z as f32];
         }
         person.joints = person.joints_raw;
+        person.joints_tracked = person.joints_raw;
+        person.sides_swapped = false;
         person.joints_smoothed = None;
         person.grid = grid;
         person.volume_grid = grid.with_res(INPUT_RES * self.opts.scale)?;
@@ -611,12 +626,20 @@ impl Engine {
         Ok(())
     }
 
-    /// Track bookkeeping and the LSTM for person slot `p` (after the tracker's update).
+    /// Track bookkeeping, the track's facing and the LSTM for person slot `p` (after the
+    /// tracker's update).
     fn smooth(&mut self, p: usize) -> Result<()> {
+        if self.opts.keep_facing {
+            if let Some(kept) = self.tracker.keep_facing(p) {
+                self.people[p].sides_swapped = kept.swapped;
+            }
+        }
         let track = self.tracker.tracks()[p];
         let person = &mut self.people[p];
         person.track_id = track.id;
         person.frames_tracked = track.frames;
+        person.joints_tracked = track.history[HISTORY - 1];
+        person.joints = person.joints_tracked;
         let Some(lstm) = self.lstm.as_mut() else {
             return Ok(());
         };

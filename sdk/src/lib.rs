@@ -30,6 +30,7 @@ pub mod calib;
 pub mod camera;
 pub mod engine;
 pub mod error;
+pub mod facing;
 pub mod files;
 mod fit;
 pub mod front;

@@ -3,10 +3,14 @@
 //! is not matched in a frame ends, and with it its pose history (the LSTM's window), so a
 //! person who leaves and comes back gets a new id and a fresh window.
 //!
+//! Each track also keeps its left/right labelling ([`crate::facing`]): the engine asks
+//! for it with [`Tracker::keep_facing`] after each update.
+//!
 //! Fixed capacity and no allocation after construction: the engine calls this per frame.
 
 use nalgebra::Point3;
 
+use crate::facing::{self, Kept, Votes};
 use crate::skeleton::Pose;
 
 /// Poses a track remembers: the LSTM's look-back.
@@ -19,10 +23,14 @@ pub struct Track {
     pub id: u64,
     /// Box centre of the last frame, world metres.
     pub center: Point3<f64>,
-    /// Raw world poses, oldest first; at a track's start the first pose fills the window.
+    /// World poses, oldest first, in the track's left/right labelling once
+    /// [`Tracker::keep_facing`] has run (else the network's); at a track's start the
+    /// first pose fills the window.
     pub history: [Pose; HISTORY],
     /// Frames this track has been seen in.
     pub frames: u64,
+    /// The network's vote on the track's labelling so far ([`crate::facing::keep`]).
+    pub votes: Votes,
 }
 
 impl Track {
@@ -32,6 +40,7 @@ impl Track {
             center,
             history: [*pose; HISTORY],
             frames: 1,
+            votes: Votes::default(),
         }
     }
 
@@ -114,6 +123,15 @@ impl Tracker {
         std::mem::swap(&mut self.tracks, &mut self.next);
     }
 
+    /// Keep live track `i`'s left/right labelling on its newest pose, against up to its
+    /// last `HISTORY - 1` poses ([`crate::facing::keep`]); the history is corrected in
+    /// place. `None` when there is no track `i`.
+    pub fn keep_facing(&mut self, i: usize) -> Option<Kept> {
+        let t = self.tracks.get_mut(i)?;
+        let recent = (t.frames.saturating_sub(1)).min(HISTORY as u64 - 1) as usize;
+        Some(facing::keep(&mut t.history, recent, &mut t.votes))
+    }
+
     /// End every track (the next frame starts afresh).
     pub fn clear(&mut self) {
         self.tracks.clear();
@@ -154,6 +172,46 @@ mod tests {
         let ids: Vec<u64> = t.tracks().iter().map(|t| t.id).collect();
         assert_eq!(ids, [3]);
         assert_eq!(t.tracks()[0].frames, 1);
+    }
+
+    #[test]
+    fn a_track_puts_a_mirror_read_frame_back_and_its_history_with_it() {
+        use crate::facing::swap_sides;
+        use crate::skeleton::MIRROR;
+        // A pose with the left hand forward and the right back, moving along x.
+        let walk = |t: f32| -> Pose {
+            let mut p = [[0.0f32; 3]; 26];
+            for (j, q) in p.iter_mut().enumerate() {
+                let side = (MIRROR[j] as f32 - j as f32).signum();
+                *q = [
+                    t * 0.03 + 0.3 * side * (j % 6) as f32 / 5.0,
+                    0.2 * side,
+                    1.0,
+                ];
+            }
+            p
+        };
+        let mut tracker = Tracker::new(2, 0.5);
+        for t in 0..8 {
+            let truth = walk(t as f32);
+            let net = if t == 3 || t == 6 {
+                swap_sides(&truth)
+            } else {
+                truth
+            };
+            let c = Point3::new(t as f64 * 0.03, 0.0, 1.0);
+            tracker.update([(c, &net)].into_iter());
+            let kept = tracker.keep_facing(0).expect("one track");
+            assert_eq!(kept.swapped, t == 3 || t == 6, "frame {t}");
+            let track = &tracker.tracks()[0];
+            assert_eq!(track.history[HISTORY - 1], truth, "frame {t}");
+            assert!(
+                track.history.iter().all(|p| p[6][1] > 0.0),
+                "frame {t}: left on the left"
+            );
+        }
+        assert_eq!(tracker.tracks()[0].votes.disagree, 2);
+        assert!(tracker.keep_facing(1).is_none());
     }
 
     #[test]
