@@ -6,6 +6,10 @@
 //! The frames are a held-out clip (test-unseen) filmed by the data engine on `ring8` at the
 //! rig's full resolution (1920x1080, `matte_scale` 1.0) with realistic matte faults, played
 //! in a loop. Times are wall-clock, per `Engine::process` call ([`pvhpose::engine::Timings`]).
+//!
+//! Beside each up-scaling network it times the native PVH at the same resolution (64^3 for
+//! x2, 128^3 for x4): the hull of the same mattes on the person's box, the volume a user
+//! gets without the up-scaling decoder (with the x1 network for the pose).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -14,6 +18,7 @@ use clap::{Args, ValueEnum};
 use nalgebra::Point3;
 use pvhpose::backend::{self, BackendKind, BackendOptions};
 use pvhpose::engine::{Engine, EngineOptions, Frame, Timings};
+use pvhpose::front::FrontEnd;
 use pvhpose::{MatteView, Rig};
 use pvhpose_synth::dataset;
 use pvhpose_synth::library::Split;
@@ -155,6 +160,19 @@ struct Row {
     gmacs_per_s: Option<f64>,
 }
 
+/// The native PVH at one resolution: the hull of a frame's mattes on the person's box.
+#[derive(Clone, Debug, Serialize)]
+struct NativeRow {
+    /// The network scale it stands beside (the resolution is 32 x scale).
+    scale: usize,
+    res: usize,
+    threads: usize,
+    frames: usize,
+    /// Mean and median milliseconds per frame (the fastest round's).
+    ms: f64,
+    ms_median: f64,
+}
+
 #[derive(Serialize)]
 struct Report {
     machine: String,
@@ -170,6 +188,7 @@ struct Report {
     load_before: String,
     load_after: String,
     rows: Vec<Row>,
+    native: Vec<NativeRow>,
 }
 
 pub fn run(a: BenchArgs) -> CliResult {
@@ -247,6 +266,7 @@ pub fn run(a: BenchArgs) -> CliResult {
 
     let load_before = loadavg();
     let mut rows: Vec<Row> = Vec::new();
+    let mut native: Vec<NativeRow> = Vec::new();
     for round in 1..=a.rounds {
         for &scale in &a.scales {
             for &kind in &kinds {
@@ -264,6 +284,23 @@ pub fn run(a: BenchArgs) -> CliResult {
                         .map(|m| m as f64 * row.people / (row.ms_network / 1e3) / 1e9);
                     println!("round {round}: {}", line(&row));
                     keep_fastest(&mut rows, row, round);
+                }
+            }
+        }
+        for &scale in a.scales.iter().filter(|s| **s > 1) {
+            for &threads in &a.threads {
+                let row = time_native(&a, &rig, &views, scale, threads)?;
+                println!(
+                    "round {round}: native PVH {}^3 {}t: {:.2} ms (median {:.2})",
+                    row.res, row.threads, row.ms, row.ms_median
+                );
+                match native
+                    .iter_mut()
+                    .find(|n: &&mut NativeRow| n.scale == scale && n.threads == threads)
+                {
+                    Some(n) if n.ms > row.ms => *n = row,
+                    Some(_) => {}
+                    None => native.push(row),
                 }
             }
         }
@@ -292,6 +329,7 @@ pub fn run(a: BenchArgs) -> CliResult {
         load_before,
         load_after: loadavg(),
         rows,
+        native,
     };
     let md = markdown(&report, &a, &macs);
     println!("\n{md}");
@@ -498,6 +536,48 @@ fn run_config(
     })
 }
 
+/// The native PVH at `32 * scale` on the box the engine's search puts around the first
+/// frame's person, over `a.frames` frames (after `a.warmup`), on `threads` threads.
+fn time_native(
+    a: &BenchArgs,
+    rig: &Rig,
+    views: &[Vec<MatteView<'_>>],
+    scale: usize,
+    threads: usize,
+) -> CliResult<NativeRow> {
+    let opts = EngineOptions {
+        threads,
+        ..Default::default()
+    };
+    let mut front = FrontEnd::new(rig, opts.front())?;
+    let center = front
+        .find(&views[0])?
+        .first()
+        .map(|s| s.center)
+        .ok_or_else(|| CliError::Msg("nobody found in the first frame".into()))?;
+    let grid = front.grid(center)?.with_res(32 * scale)?;
+    let mut out = vec![0.0f32; grid.len()];
+    for v in views.iter().cycle().take(a.warmup) {
+        front.build_input(&grid, v, &mut out)?;
+    }
+    let mut times = Vec::with_capacity(a.frames);
+    for v in views.iter().cycle().take(a.frames) {
+        let t = Instant::now();
+        front.build_input(&grid, v, &mut out)?;
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let ms = times.iter().sum::<f64>() / times.len() as f64;
+    times.sort_by(f64::total_cmp);
+    Ok(NativeRow {
+        scale,
+        res: grid.res(),
+        threads,
+        frames: a.frames,
+        ms,
+        ms_median: times[times.len() / 2],
+    })
+}
+
 /// One row as a line of the progress output.
 fn line(w: &Row) -> String {
     format!(
@@ -617,6 +697,36 @@ fn markdown(r: &Report, a: &BenchArgs, macs: &[(usize, u64)]) -> String {
                 t.threads,
                 t.ms_total / o.ms_total,
                 t.ms_network / o.ms_network
+            ));
+        }
+    }
+    if !r.native.is_empty() {
+        s.push_str(
+            "\nThe native PVH at the network's output resolution (the hull of the same \
+             mattes on the person's box) against the up-scaling network. A user who wants the \
+             pose and a volume at 64^3 or 128^3 runs either the xN engine, or the x1 engine and \
+             the native PVH (native backend, boxes by tracks):\n\n\
+             | resolution | threads | native PVH ms | xN network ms | xN frame ms | x1 frame + native PVH ms |\n\
+             |---|---|---|---|---|---|\n",
+        );
+        let find = |scale: usize, threads: usize| {
+            r.rows.iter().find(|w| {
+                w.scale == scale
+                    && w.threads == threads
+                    && w.backend == "native"
+                    && w.boxes == "tracks"
+            })
+        };
+        for n in &r.native {
+            let (xn, x1) = (find(n.scale, n.threads), find(1, n.threads));
+            s.push_str(&format!(
+                "| {}^3 | {} | {:.2} | {} | {} | {} |\n",
+                n.res,
+                n.threads,
+                n.ms,
+                opt(xn.map(|w| w.ms_network), 2),
+                opt(xn.map(|w| w.ms_total), 2),
+                opt(x1.map(|w| w.ms_total + n.ms), 2),
             ));
         }
     }
