@@ -393,7 +393,7 @@ pvh_status pvh_engine_options_set_ort_library(struct pvh_engine_options *options
 // `options` is NULL or live settings used by no other thread now.
 pvh_status pvh_engine_options_set_smoothing(struct pvh_engine_options *options, bool smoothing);
 
-// Whether each track keeps its left and right (on by default): a pose the network reads
+// Whether each track keeps its left and right (off by default): a pose the network reads
 // as the person's mirror image is given the track's labelling back.
 //
 // # Safety

@@ -93,9 +93,9 @@ fn each_track_keeps_its_left_and_right_and_a_clip_read_right_is_left_as_read() {
     let (gen, samples) = clip_frames(10);
     let opts = EngineOptions {
         smoothing: false,
+        keep_facing: true,
         ..EngineOptions::default()
     };
-    assert!(opts.keep_facing, "on by default");
     let mut on = Engine::new(gen.rig(), opts.clone()).unwrap();
     let mut off = Engine::new(
         gen.rig(),

@@ -430,8 +430,8 @@ fn test_hard_runs_through_the_engine_with_every_new_measure() {
     // values.
     assert_eq!(report.native_matte_scale, 1.0);
     assert!(
-        report.keep_facing,
-        "tracks keep their left and right by default"
+        !report.keep_facing,
+        "left and right as the network reads them, by default"
     );
     assert!(row.native_mse_tricubic_e3 > 0.0);
     assert!(

@@ -224,7 +224,7 @@ pub unsafe extern "C" fn pvh_engine_options_set_smoothing(
     }
 }
 
-/// Whether each track keeps its left and right (on by default): a pose the network reads
+/// Whether each track keeps its left and right (off by default): a pose the network reads
 /// as the person's mirror image is given the track's labelling back.
 ///
 /// # Safety
@@ -411,7 +411,7 @@ mod tests {
                     "full_search_every",
                 ),
                 (pvh_engine_options_set_tolerate(o, 2), "tolerate"),
-                (pvh_engine_options_set_keep_facing(o, false), "keep_facing"),
+                (pvh_engine_options_set_keep_facing(o, true), "keep_facing"),
             ] {
                 assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
             }
@@ -419,7 +419,7 @@ mod tests {
             assert_eq!((*o).options.locate.min_support, 0.5);
             assert_eq!((*o).options.locate.max_volume, 2.0);
             assert_eq!((*o).options.full_search_every, 3);
-            assert!(!(*o).options.keep_facing);
+            assert!((*o).options.keep_facing);
             assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
             pvh_engine_options_set_tolerate(o, 0);
             assert_eq!((*o).options.combine, sdk::Combine::Product);

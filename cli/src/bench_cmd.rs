@@ -581,7 +581,7 @@ fn time_native(
 /// One row as a line of the progress output.
 fn line(w: &Row) -> String {
     format!(
-        "x{} {:5} {}t {:6}: {:6.1} fps  pvh {:6.2}  locate {:6.2}  network {:6.2}  lstm {:5.2}  \
+        "x{} {:5} {:6} {}t: {:6.1} fps  pvh {:6.2}  locate {:6.2}  network {:6.2}  lstm {:5.2}  \
          total {:6.2} ms  peak {}  {}",
         w.scale,
         w.boxes,

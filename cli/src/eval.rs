@@ -193,7 +193,7 @@ impl EvalConfig {
             matte_scale: None,
             native_scale: Some(1.0),
             fps: 30.0,
-            keep_facing: true,
+            keep_facing: false,
             threads: 2,
             scene: None,
         }

@@ -61,8 +61,8 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = 1.0)]
     native_scale: f64,
     /// Each track keeps its left and right (on), or the network's labelling is taken
-    /// frame by frame (off).
-    #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
+    /// frame by frame (off, the engine's default).
+    #[arg(long, default_value = "off", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
     keep_facing: bool,
     /// Threads.
     #[arg(long, default_value_t = 2)]

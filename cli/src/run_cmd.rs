@@ -87,10 +87,10 @@ pub struct RunArgs {
     /// No LSTM smoothing (the joints are the autoencoder's).
     #[arg(long)]
     no_smoothing: bool,
-    /// Take left and right as the network reads each frame (by default each track keeps
-    /// its own).
+    /// Each track keeps its left and right (by default they are as the network reads
+    /// each frame).
     #[arg(long)]
-    no_keep_facing: bool,
+    keep_facing: bool,
     /// Also write each person's volume as a PLY mesh every N frames (`every:N`).
     #[arg(long, value_parser = parse_every)]
     mesh: Option<u64>,
@@ -301,7 +301,7 @@ pub fn run(a: RunArgs) -> CliResult {
     let options = EngineOptions {
         scale: a.scale,
         smoothing: !a.no_smoothing,
-        keep_facing: !a.no_keep_facing,
+        keep_facing: a.keep_facing,
         combine: a.combine,
         max_people: a.max_people,
         full_search_every: a.full_search_every,

@@ -81,6 +81,8 @@ pub struct EngineOptions {
     pub smoothing: bool,
     /// Keep each track's left and right ([`crate::facing`]): a pose the network reads as
     /// the person's mirror image is given the track's labelling back, before the LSTM.
+    /// Off by default: with the round-4 models it mends nothing on the held-out splits
+    /// (their swapped frames come in whole runs) and costs 0.3-0.8 mm (`onnx/README.md`).
     pub keep_facing: bool,
     /// Threads for the PVH and the subject search (the engine's own team, the calling
     /// thread included).
@@ -114,7 +116,7 @@ impl Default for EngineOptions {
             models: Models::Bundled,
             backend: BackendOptions::default(),
             smoothing: true,
-            keep_facing: true,
+            keep_facing: false,
             threads: front.threads,
             combine: front.combine,
             locate: front.locate,

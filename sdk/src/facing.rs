@@ -7,6 +7,14 @@
 //! track's labelling. Which labelling is right is then the network's majority over the
 //! track: each frame votes for the track's labelling or against it, and a track whose
 //! labelling loses the vote is relabelled whole. No allocation: a few sums per frame.
+//!
+//! What it cannot mend: a network that reads a person the wrong way round for a whole
+//! run wins every vote. The round-4 models' swapped frames are that, or poses wrong
+//! whichever way they are labelled (on test-hard the better labelling of every frame would
+//! gain 5 mm of 186), so on 2000 frames a split keeping the facing changes the error by
+//! -0.1 mm (test-seen) to +0.8 mm (test-hard): the fix for those lies in training, and
+//! [`crate::EngineOptions::keep_facing`] is off by default. The direction of travel is
+//! not used: people walk sideways and backwards, and the data engine's runs walk in place.
 
 use crate::skeleton::{Pose, MIRROR, NUM_JOINTS};
 
