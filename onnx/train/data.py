@@ -19,6 +19,10 @@ Augmentation (training only), the same rotation applied to input, truth and join
   off by default; the generator already draws a random yaw per sample, so rot90 alone mainly
   decorrelates the body's heading from the rig's camera layout.
 
+Target `native` (the paper's q): the volume target is the native PVH the data engine wrote
+(`pvhpose synth --native 64`), the hull of the same views built at the output resolution, instead
+of the body's occupancy. It must be present at exactly the output resolution.
+
 Truth at a resolution the data set lacks: if a finer truth is present (e.g. 64^3 for a 32^3
 target) it is decoded and average-pooled to the target; `pvhpose synth --truth 32` writes 32^3
 directly.
@@ -90,8 +94,10 @@ class SynthSet(Dataset):
     """
 
     def __init__(self, roots, out_res=None, input_scale=1, rot90=False, small_angle_deg=0.0,
-                 seed=0, limit=None):
-        self.out_res, self.input_scale = out_res, input_scale
+                 seed=0, limit=None, target="truth"):
+        if target not in ("truth", "native"):
+            raise ValueError(f"target {target!r}: expected 'truth' or 'native'")
+        self.out_res, self.input_scale, self.target = out_res, input_scale, target
         self.rot90, self.small_angle = rot90, np.radians(small_angle_deg)
         self.seed, self.epoch = seed, 0
         self.manifests, self.shards, self.index = [], [], []
@@ -104,8 +110,11 @@ class SynthSet(Dataset):
                 raise ValueError(f"{root}: input_res {m['input_res']}, expected {INPUT_RES}")
             if self.manifests and m["edge_m"] != self.manifests[0]["edge_m"]:
                 raise ValueError(f"{root}: box edge {m['edge_m']} differs from the first data set's")
-            if out_res is not None and not any(r % out_res == 0 for r in m["truth_res"]):
+            if out_res is not None and target == "truth" and not any(r % out_res == 0 for r in m["truth_res"]):
                 raise ValueError(f"{root}: truth {m['truth_res']} cannot give {out_res}^3")
+            if out_res is not None and target == "native" and out_res not in m.get("native_res", []):
+                raise ValueError(f"{root}: native PVH {m.get('native_res', [])} lacks {out_res}^3 "
+                                 f"(pvhpose synth --native {out_res})")
             m["root"] = os.path.abspath(root)
             self.manifests.append(m)
             for name in m["shards"]:
@@ -113,7 +122,7 @@ class SynthSet(Dataset):
                 shard = {f[:-4]: np.load(os.path.join(d, f), mmap_mode="r")
                          for f in os.listdir(d) if f.endswith(".npy")}
                 self.index += [(len(self.shards), i) for i in range(len(shard["input"]))]
-                self.shards.append((shard, m["truth_res"]))
+                self.shards.append((shard, [out_res] if target == "native" else m["truth_res"]))
         if limit is not None:
             self.index = self.index[:limit]
         self.edge_m = self.manifests[0]["edge_m"]
@@ -128,7 +137,8 @@ class SynthSet(Dataset):
 
     def truth(self, shard, res_list, i):
         src = min(r for r in res_list if r % self.out_res == 0)
-        o, ix, v = shard[f"truth{src}_offsets"], shard[f"truth{src}_index"], shard[f"truth{src}_value"]
+        key = f"{self.target}{src}"
+        o, ix, v = shard[f"{key}_offsets"], shard[f"{key}_index"], shard[f"{key}_value"]
         vol = np.zeros(src ** 3, np.float32)
         vol[ix[o[i]:o[i + 1]]] = v[o[i]:o[i + 1]] / np.float32(255)
         f = src // self.out_res

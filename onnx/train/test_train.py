@@ -17,6 +17,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 try:
     import torch  # noqa: F401
+    import torch.nn.functional as F
     import data
     import export
     import lstm
@@ -37,31 +38,38 @@ def synth(out, split, frames, seed, *extra):
     return False
 
 
-def fake(out, split, frames, seed):
-    """A numpy stand-in in the same layout: a ball at a random place, joints around its centre."""
+def fake(out, split, frames, seed, native=False):
+    """A numpy stand-in in the same layout: a ball at a random place, joints around its centre
+    (with `native`, a softer-edged ball as the native PVH at 64^3)."""
     rng = np.random.default_rng(seed)
     c = rng.uniform(-0.4, 0.4, (frames, 3)).astype(np.float32)
     offsets = rng.uniform(-0.2, 0.2, (26, 3)).astype(np.float32)
 
-    def ball(n):
+    def ball(n, edge=0.05):
         x = (np.arange(n) + 0.5) / n * 2.2 - 1.1
         z, y, xx = np.meshgrid(x, x, x, indexing="ij")
         d = np.sqrt((xx[None] - c[:, 0, None, None, None]) ** 2 + (y[None] - c[:, 1, None, None, None]) ** 2
                     + (z[None] - c[:, 2, None, None, None]) ** 2)
-        return (np.clip(0.3 - d, 0, 0.05) / 0.05 * 255).astype(np.uint8)
+        return (np.clip(0.3 + edge / 2 - d, 0, edge) / edge * 255).astype(np.uint8)
 
     d = os.path.join(out, "shard-00000")
     os.makedirs(d)
     np.save(os.path.join(d, "input.npy"), ball(32))
-    t = ball(64).reshape(frames, -1)
-    nz = [np.nonzero(r)[0].astype(np.uint32) for r in t]
-    np.save(os.path.join(d, "truth64_offsets.npy"), np.cumsum([0] + [len(i) for i in nz]).astype(np.int64))
-    np.save(os.path.join(d, "truth64_index.npy"), np.concatenate(nz))
-    np.save(os.path.join(d, "truth64_value.npy"), np.concatenate([r[i] for r, i in zip(t, nz)]))
+
+    def sparse(name, vol):
+        t = vol.reshape(frames, -1)
+        nz = [np.nonzero(r)[0].astype(np.uint32) for r in t]
+        np.save(os.path.join(d, f"{name}_offsets.npy"), np.cumsum([0] + [len(i) for i in nz]).astype(np.int64))
+        np.save(os.path.join(d, f"{name}_index.npy"), np.concatenate(nz))
+        np.save(os.path.join(d, f"{name}_value.npy"), np.concatenate([r[i] for r, i in zip(t, nz)]))
+
+    sparse("truth64", ball(64))
+    if native:
+        sparse("native64", ball(64, edge=0.15))
     np.save(os.path.join(d, "joints.npy"), c[:, None] + offsets[None])
     m = {"format": "pvhpose-synth", "version": 1, "input_res": 32, "edge_m": 2.2, "truth_res": [64],
          "shards": ["shard-00000"], "samples": frames, "split": split, "seed": seed,
-         "rig": {"preset": "fake"}, "generator": "test_train.py fake"}
+         "rig": {"preset": "fake"}, "generator": "test_train.py fake", "native_res": [64] if native else []}
     with open(os.path.join(out, "manifest.json"), "w") as f:
         json.dump(m, f)
 
@@ -104,6 +112,32 @@ class TrainTest(unittest.TestCase):
         for k in range(1, 4):
             self.assertAlmostEqual(on_body(data.rot90_volume(vol, k), data.rotate_z(j, k * np.pi / 2)),
                                    on_body(vol, j), places=5)
+
+    def test_native_target_reads_the_native_pvh(self):
+        d = os.path.join(self.tmp.name, "native")
+        if not synth(d, "validation", 8, 7, "--native", "64", "--native-scale", "0.25"):
+            fake(d, "validation", 8, 7, native=True)
+        with self.assertRaisesRegex(ValueError, "lacks 64"):
+            data.SynthSet([self.val_dir], out_res=64, target="native")
+        with self.assertRaises(ValueError):
+            data.SynthSet([d], out_res=64, target="hull")
+        body, hull = data.SynthSet([d], out_res=64), data.SynthSet([d], out_res=64, target="native")
+        for i in range(len(hull)):
+            x, t_body, _ = body[i]
+            _, t_hull, _ = hull[i]
+            self.assertGreater((t_hull - t_body).abs().max().item(), 0.1)  # another volume
+            # the hull of the same views: pooled to 32^3 it overlaps the 32^3 input PVH
+            pooled = F.avg_pool3d(t_hull[None], 2)[0] > 0.5
+            inp = x > 0.5
+            iou = (pooled & inp).sum().item() / max((pooled | inp).sum().item(), 1)
+            self.assertGreater(iou, 0.7, f"sample {i}")
+        out = os.path.join(self.tmp.name, "x2-native")
+        train.main(["--data", d, "--val", d, "--out", out, "--batch", "4", "--scale", "2", "--target", "native",
+                    "--best", "vol", "--steps", "2", "--val-samples", "4"])
+        ck = torch.load(os.path.join(out, "best.pt"), map_location="cpu", weights_only=False)
+        with open(os.path.join(out, "log.csv")) as f:
+            rows = f.read().splitlines()
+        self.assertAlmostEqual(ck["best"], float(rows[-1].split(",")[7]), places=5)  # best = val volume MSE
 
     def test_residual_blocks_start_as_identity(self):
         import model as M

@@ -11,7 +11,7 @@
 
 Loss: encoder stage `MSE(pose)`; full stage `MSE(volume) + lambda * MSE(pose)`, both means, pose
 normalised by half the box edge (data.py). Writes to --out: `last.pt` (every --ckpt-minutes and
-on exit), `best.pt` (lowest validation MPJPE), `log.csv` (step, time, losses, validation).
+on exit), `best.pt` (lowest validation MPJPE, or volume MSE with --best vol), `log.csv` (step, time, losses, validation).
 """
 import argparse
 import copy
@@ -62,6 +62,11 @@ def parse(argv=None):
     ap.add_argument("--tta", action="store_true", help="rt: train the shipped function, the pose averaged over "
                     "the PVH and the PVH turned 180 degrees (export.py --tta), so that the two passes learn to "
                     "err apart; validation then measures the averaged pose")
+    ap.add_argument("--target", default="truth", choices=["truth", "native"], help="full stage: the volume "
+                    "target, the body's occupancy (truth) or the native PVH at the output resolution (native: the "
+                    "paper's q, `pvhpose synth --native 64`)")
+    ap.add_argument("--best", default="mpjpe", choices=["mpjpe", "vol"], help="what best.pt keeps: the lowest "
+                    "validation MPJPE or the lowest validation volume MSE (against --target)")
     ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
     ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
     ap.add_argument("--val-samples", type=int, default=256)
@@ -180,8 +185,9 @@ def main(argv=None):
 
     out_res = None if a.stage == "encoder" else 32 * a.scale
     n_in = M.input_scale(a.profile, a.scale)
-    train = data.SynthSet(a.data, out_res, n_in, bool(a.rot90), a.small_angle_deg, a.seed, a.limit)
-    val = data.SynthSet(a.val, out_res, n_in, limit=a.val_samples)
+    target = getattr(a, "target", "truth")
+    train = data.SynthSet(a.data, out_res, n_in, bool(a.rot90), a.small_angle_deg, a.seed, a.limit, target)
+    val = data.SynthSet(a.val, out_res, n_in, limit=a.val_samples, target=target)
     if len(train) < a.batch or len(val) < a.batch:
         raise SystemExit(f"need at least --batch {a.batch} training and validation samples")
     net = M.from_args(vars(a))
@@ -262,8 +268,9 @@ def main(argv=None):
                     ema.eval()
                 row = {"val_mpjpe_mm": f"{mpjpe:.2f}", "val_vol_mse": f"{vmse:.6f}"}
                 t_val = now
-                if mpjpe < best:
-                    best = mpjpe
+                score = vmse if getattr(a, "best", "mpjpe") == "vol" else mpjpe
+                if score < best:
+                    best = score
                     save(os.path.join(a.out, "best.pt"), state())
             if row is not None or step % a.log_every == 0:
                 row = {**(row or {}), "step": step, "time_s": f"{elapsed + now - t0:.1f}", "epoch": epoch,
