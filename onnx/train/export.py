@@ -49,10 +49,15 @@ TTA_NOTE = ("rot180z: pose = mean of the encoder on the PVH and on the PVH turne
             "(that pose turned back); the decoder reads the mean")
 
 
-def metadata(profile, scale, edge_m, training_data, stage, tta=False):
+NATIVE_NOTE = ("native PVH: the volume was trained towards the hull of the same views built at the output "
+               "resolution (the paper's q), not the body's occupancy")
+
+
+def metadata(profile, scale, edge_m, training_data, stage, tta=False, target="truth"):
     out_res = 32 * scale
     return {
         **({"pvhpose.tta": TTA_NOTE} if tta else {}),
+        **({"pvhpose.volume_target": NATIVE_NOTE} if target == "native" else {}),
         "pvhpose.format_version": FORMAT_VERSION,
         "pvhpose.profile": profile,
         "pvhpose.stage": stage,
@@ -160,6 +165,7 @@ def main(argv=None):
         net, ck = load_checkpoint(a.ckpt)
         profile, scale, stage = ck["args"]["profile"], ck["args"]["scale"], ck["args"]["stage"]
         edge_m, training = ck["edge_m"], ck["training_data"]
+        target = ck["args"].get("target", "truth")
     elif a.untrained:
         torch.manual_seed(0)
         if a.no_weights:  # uninitialised memory, no init cost: the paper's x2 FC has 1 G weights
@@ -169,7 +175,7 @@ def main(argv=None):
         else:
             net = M.build(a.profile, a.scale)
         profile, scale, stage = a.profile, a.scale, "untrained"
-        edge_m, training = 2.2, []
+        edge_m, training, target = 2.2, [], "truth"
     else:
         ap.error("give --ckpt or --untrained")
     if a.tta:
@@ -178,7 +184,7 @@ def main(argv=None):
         net.tta = True
     tta = bool(getattr(net, "tta", False))  # also a checkpoint trained with train.py --tta
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage, tta), weights=not a.no_weights)
+    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage, tta, target), weights=not a.no_weights)
     print(f"wrote {a.out} ({os.path.getsize(a.out) / 2 ** 20:.1f} MB)")
     if a.no_weights:
         return

@@ -138,6 +138,9 @@ class TrainTest(unittest.TestCase):
         with open(os.path.join(out, "log.csv")) as f:
             rows = f.read().splitlines()
         self.assertAlmostEqual(ck["best"], float(rows[-1].split(",")[7]), places=5)  # best = val volume MSE
+        path = os.path.join(self.tmp.name, "x2-native.onnx")
+        export.main(["--ckpt", os.path.join(out, "best.pt"), "--out", path, "--samples", "1"])
+        self.assertIn("native PVH", export.session(path).get_modelmeta().custom_metadata_map["pvhpose.volume_target"])
 
     def test_residual_blocks_start_as_identity(self):
         import model as M
