@@ -179,6 +179,8 @@ def main(argv=None):
         a = saved
     if not a.data or not a.val:
         raise SystemExit("--data and --val are needed (or --resume with a checkpoint that has them)")
+    if a.stage == "encoder" and getattr(a, "best", "mpjpe") == "vol":
+        raise SystemExit("--best vol needs --stage full: the encoder stage has no volume to score")
     torch.set_num_threads(a.threads)
     torch.manual_seed(a.seed)
     os.makedirs(a.out, exist_ok=True)
