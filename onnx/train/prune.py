@@ -56,13 +56,13 @@ def main(argv=None):
     net.load_state_dict(ck["model"])
     net.eval()
     ds = data.SynthSet(a.val, 32 * net.scale, 1, limit=a.samples)
-    mpjpe, vmse = T.validate(net, ds, "full", 8)
+    mpjpe, vmse, _ = T.validate(net, ds, "full", 8)
     print(f"{a.ckpt}: c32 {net.c32}, validation {mpjpe:.2f} mm, volume MSE {vmse:.6f}", flush=True)
     while net.c32 > a.c32:
         trials = []
         for k in range(net.c32):
             cand = drop_channel(net, k).eval()
-            trials.append((T.validate(cand, ds, "full", 8), k, cand))
+            trials.append((T.validate(cand, ds, "full", 8)[:2], k, cand))
             print(f"  without channel {k}: {trials[-1][0][0]:.2f} mm, volume MSE {trials[-1][0][1]:.6f}", flush=True)
         (mpjpe, vmse), k, net = min(trials, key=lambda t: t[0][1])
         print(f"dropped channel {k}: c32 {net.c32}, volume MSE {vmse:.6f}", flush=True)

@@ -4,6 +4,7 @@ Makes a tiny data set with the `pvhpose synth` binary (target/release or target/
 fakes if neither is built), pre-trains the rt encoder and trains rt x1 for a few steps each,
 resumes, exports, and loads the export in onnxruntime. Skipped where torch is not installed.
 """
+import csv
 import json
 import os
 import subprocess
@@ -136,11 +137,43 @@ class TrainTest(unittest.TestCase):
                     "--best", "vol", "--steps", "2", "--val-samples", "4"])
         ck = torch.load(os.path.join(out, "best.pt"), map_location="cpu", weights_only=False)
         with open(os.path.join(out, "log.csv")) as f:
-            rows = f.read().splitlines()
-        self.assertAlmostEqual(ck["best"], float(rows[-1].split(",")[7]), places=5)  # best = val volume MSE
+            rows = list(csv.DictReader(f))
+        self.assertAlmostEqual(ck["best"], float(rows[-1]["val_vol_mse"]), places=5)  # best = val volume MSE
         path = os.path.join(self.tmp.name, "x2-native.onnx")
         export.main(["--ckpt", os.path.join(out, "best.pt"), "--out", path, "--samples", "1"])
         self.assertIn("native PVH", export.session(path).get_modelmeta().custom_metadata_map["pvhpose.volume_target"])
+
+    def test_mirror_hinge_knows_the_two_labellings(self):
+        torch.manual_seed(3)
+        p = torch.randn(4, 78)
+        swapped = train.swap_sides(p)
+        # sided joints move, midline joints stay, and swapping twice is the pose
+        moved = (swapped - p).reshape(4, 26, 3).abs().sum(dim=(0, 2)) > 0
+        self.assertEqual(moved.nonzero().flatten().tolist(), train.SIDED)
+        self.assertEqual(len(train.SIDED), 20)
+        self.assertTrue(torch.equal(train.swap_sides(swapped), p))
+        names = data.joint_names()
+        self.assertEqual(names[train.MIRROR[names.index("l_wrist")]], "r_wrist")
+        gap = train.joint_dist(p, swapped)
+        m = 0.25
+        # right way round: zero; the mirror image: (1 + m) gap; the average of the two: m gap
+        self.assertEqual(train.mirror_hinge(p, p, m).item(), 0.0)
+        self.assertAlmostEqual(train.mirror_hinge(swapped, p, m).item(), ((1 + m) * gap).mean().item(), places=5)
+        mid = (p + swapped) / 2
+        self.assertAlmostEqual(train.mirror_hinge(mid, p, m).item(), (m * gap).mean().item(), places=5)
+        # its gradient at the average moves the pose towards the truth's labelling
+        q = mid.clone().requires_grad_(True)
+        train.mirror_hinge(q, p, m).backward()
+        stepped = q.detach() - 0.1 * q.grad
+        self.assertTrue(bool((train.joint_dist(stepped, p) < train.joint_dist(mid, p)).all()))
+        # a run with the hinge logs it and the validation share of swapped poses
+        out = os.path.join(self.tmp.name, "mirror")
+        train.main(["--data", self.train_dir, "--val", self.val_dir, "--out", out, "--batch", "8", "--limit", "8",
+                    "--steps", "2", "--log-every", "1", "--val-samples", "8", "--mirror", "1"])
+        with open(os.path.join(out, "log.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertGreater(float(rows[0]["mirror"]), 0.0)
+        self.assertTrue(0.0 <= float(rows[-1]["val_swapped"]) <= 1.0)
 
     def test_residual_blocks_start_as_identity(self):
         import model as M

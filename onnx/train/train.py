@@ -10,7 +10,9 @@
     python onnx/train/train.py --resume --out onnx/train/runs/rt-x2 --minutes 240
 
 Loss: encoder stage `MSE(pose)`; full stage `MSE(volume) + lambda * MSE(pose)`, both means, pose
-normalised by half the box edge (data.py). Writes to --out: `last.pt` (every --ckpt-minutes and
+normalised by half the box edge (data.py). `--mirror W` adds W times a hinge that knows the
+left/right ambiguity (`mirror_hinge`): each pose must be nearer its truth than the truth with
+left and right exchanged, by a margin. Writes to --out: `last.pt` (every --ckpt-minutes and
 on exit), `best.pt` (lowest validation MPJPE, or volume MSE with --best vol), `log.csv` (step, time, losses, validation).
 """
 import argparse
@@ -28,7 +30,34 @@ import torch.nn.functional as F
 import data
 import model as M
 
-LOG = ["step", "time_s", "epoch", "loss", "pose_mse", "vol_mse", "val_mpjpe_mm", "val_vol_mse"]
+LOG = ["step", "time_s", "epoch", "loss", "pose_mse", "vol_mse", "mirror", "val_mpjpe_mm", "val_vol_mse", "val_swapped"]
+
+# MIRROR[j]: the joint on the other side of the body (j itself on the midline), by name.
+_NAMES = data.joint_names()
+MIRROR = [_NAMES.index({"l_": "r_", "r_": "l_"}.get(n[:2], n[:2]) + n[2:]) for n in _NAMES]
+SIDED = [j for j in range(len(_NAMES)) if MIRROR[j] != j]
+
+
+def joint_dist(a, b):
+    """Mean Euclidean distance over the sided joints of (B, 78) poses, per sample."""
+    a, b = a.reshape(len(a), -1, 3)[:, SIDED], b.reshape(len(b), -1, 3)[:, SIDED]
+    return (a - b).norm(dim=-1).mean(dim=1)
+
+
+def swap_sides(p):
+    """(B, 78) poses with left and right labels exchanged, positions kept (pvhpose::facing)."""
+    return p.reshape(len(p), -1, 3)[:, MIRROR].reshape(len(p), -1)
+
+
+def mirror_hinge(q, p, margin):
+    """The mirror ambiguity, as a loss: MSE alone, unsure which way the person faces, is
+    minimised by the average of the two labellings (limbs drawn to the midline); this asks
+    each predicted pose `q` to be nearer its truth `p` than `p` with its sides swapped, by
+    `margin` times the distance between the two labellings. Zero for a pose read the right
+    way round; mean over the batch."""
+    swapped = swap_sides(p)
+    gap = joint_dist(p, swapped)
+    return F.relu(joint_dist(q, p) - joint_dist(q, swapped) + margin * gap).mean()
 
 
 def parse(argv=None):
@@ -67,6 +96,10 @@ def parse(argv=None):
                     "paper's q, `pvhpose synth --native 64`)")
     ap.add_argument("--best", default="mpjpe", choices=["mpjpe", "vol"], help="what best.pt keeps: the lowest "
                     "validation MPJPE or the lowest validation volume MSE (against --target)")
+    ap.add_argument("--mirror", type=float, default=0.0, help="weight of the mirror hinge (mirror_hinge) on "
+                    "the pose, beside MSE(pose), in either stage (0: off)")
+    ap.add_argument("--mirror-margin", type=float, default=0.25, help="the hinge's margin, a fraction of the "
+                    "distance between a truth and its side-swapped copy")
     ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
     ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
     ap.add_argument("--val-samples", type=int, default=256)
@@ -106,7 +139,7 @@ def batches(ds, order, pos, size):
 
 def validate(net, ds, stage, batch):
     net.eval()
-    errs, vmse = [], []
+    errs, vmse, swapped = [], [], []
     with torch.no_grad():
         for _, (x, t, p) in batches(ds, np.arange(len(ds)), 0, batch):
             if stage == "encoder":
@@ -114,11 +147,13 @@ def validate(net, ds, stage, batch):
             else:
                 q, v = net(x)
                 vmse.append(F.mse_loss(v, t).item())
-            d = (q - p).reshape(len(p), -1, 3).norm(dim=-1)
-            errs.append(d.mean(dim=1))
+            d = (q - p).reshape(len(p), -1, 3).norm(dim=-1).mean(dim=1)
+            errs.append(d)
+            ds_ = (q - swap_sides(p)).reshape(len(p), -1, 3).norm(dim=-1).mean(dim=1)
+            swapped.append((ds_ < d).float())
     net.train()
     mpjpe = torch.cat(errs).mean().item() * ds.pose_scale * 1000
-    return mpjpe, float(np.mean(vmse)) if vmse else float("nan")
+    return mpjpe, float(np.mean(vmse)) if vmse else float("nan"), torch.cat(swapped).mean().item()
 
 
 def update_ema(ema, net, decay):
@@ -233,7 +268,7 @@ def main(argv=None):
             json.dump(vars(a), f, indent=1)
     t0 = time.time()
     t_ckpt = t_val = t0
-    run = {"loss": [], "pose_mse": [], "vol_mse": []}
+    run = {"loss": [], "pose_mse": [], "vol_mse": [], "mirror": []}
     net.train()
     print(f"{a.profile} x{a.scale} {a.stage}: {len(train)} training samples, {len(val)} validation, "
           f"step {step}, epoch {epoch}", flush=True)
@@ -244,13 +279,17 @@ def main(argv=None):
         order = np.random.default_rng((a.seed, epoch)).permutation(len(train))
         for pos, (x, t, p) in batches(train, order, pos, a.batch):
             if a.stage == "encoder":
-                lp = F.mse_loss(net.encode(x), p)
+                q = net.encode(x)
+                lp = F.mse_loss(q, p)
                 lv = torch.zeros(())
                 loss = lp
             else:
                 q, v = net(x)
                 lp, lv = F.mse_loss(q, p), F.mse_loss(v, t)
                 loss = lv + a.lam * lp
+            w = getattr(a, "mirror", 0.0)
+            lm = mirror_hinge(q, p, getattr(a, "mirror_margin", 0.25)) if w > 0 else torch.zeros(())
+            loss = loss + (a.lam if a.stage == "full" else 1.0) * w * lm
             for g in opt.param_groups:
                 g["lr"] = lr_at(a, step)
             opt.zero_grad(set_to_none=True)
@@ -259,16 +298,16 @@ def main(argv=None):
             if ema is not None:
                 update_ema(ema, net, a.ema)
             step += 1
-            for k, value in (("loss", loss), ("pose_mse", lp), ("vol_mse", lv)):
+            for k, value in (("loss", loss), ("pose_mse", lp), ("vol_mse", lv), ("mirror", lm)):
                 run[k].append(value.item())
             now = time.time()
             done = (now - t0 > a.minutes * 60) or (a.steps is not None and step >= a.steps) or bool(stop)
             row = None
             if done or now - t_val > a.val_minutes * 60:
-                mpjpe, vmse = validate(ema or net, val, a.stage, a.batch)
+                mpjpe, vmse, swp = validate(ema or net, val, a.stage, a.batch)
                 if ema is not None:
                     ema.eval()
-                row = {"val_mpjpe_mm": f"{mpjpe:.2f}", "val_vol_mse": f"{vmse:.6f}"}
+                row = {"val_mpjpe_mm": f"{mpjpe:.2f}", "val_vol_mse": f"{vmse:.6f}", "val_swapped": f"{swp:.4f}"}
                 t_val = now
                 score = vmse if getattr(a, "best", "mpjpe") == "vol" else mpjpe
                 if score < best:
