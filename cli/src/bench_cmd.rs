@@ -27,6 +27,7 @@ use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::backend_arg::BackendArg;
 use crate::{CliError, CliResult};
 
 /// Where outputs go when `--out` is not given (made whole, with its parents).
@@ -46,7 +47,7 @@ pub struct BenchArgs {
     warmup: usize,
     /// Backends, comma-separated: native, tract, ort.
     #[arg(long, value_delimiter = ',', default_value = "native,tract,ort")]
-    backends: Vec<Backend>,
+    backends: Vec<BackendArg>,
     /// Thread counts, comma-separated (the engine's PVH pool and the network's alike).
     #[arg(long, value_delimiter = ',', default_value = "1,2")]
     threads: Vec<usize>,
@@ -80,23 +81,6 @@ pub struct BenchArgs {
     /// Output folder for bench.md and bench.json.
     #[arg(long, default_value = DEFAULT_OUT)]
     out: PathBuf,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-enum Backend {
-    Native,
-    Tract,
-    Ort,
-}
-
-impl Backend {
-    fn kind(self) -> BackendKind {
-        match self {
-            Backend::Native => BackendKind::Native,
-            Backend::Tract => BackendKind::Tract,
-            Backend::Ort => BackendKind::Ort,
-        }
-    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

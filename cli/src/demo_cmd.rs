@@ -17,8 +17,7 @@ use pvhpose::calib::{self, LoadOptions};
 use pvhpose::engine::INPUT_RES;
 use pvhpose::skeleton::{Pose, JOINTS};
 use pvhpose::{
-    BackendKind, BackendOptions, Camera, Combine, Engine, EngineOptions, Frame, MatteView, Person,
-    Rig,
+    BackendOptions, Camera, Combine, Engine, EngineOptions, Frame, MatteView, Person, Rig,
 };
 use pvhpose_synth::dataset;
 use pvhpose_synth::library::Split;
@@ -26,6 +25,7 @@ use pvhpose_synth::rigs;
 use pvhpose_synth::sample::{Generator, SampleConfig, SequenceConfig};
 use serde_json::json;
 
+use crate::backend_arg::BackendArg;
 use crate::pvh_cmd::{fit_rig, ImageFile};
 use crate::render::{self, View};
 use crate::CliResult;
@@ -55,8 +55,8 @@ pub struct DemoArgs {
     scale: usize,
     /// Network backend: native (pvhpose's own, pure Rust), tract (pure Rust) or ort
     /// (onnxruntime, needs `--features ort` and ORT_DYLIB_PATH).
-    #[arg(long, default_value = "native")]
-    backend: String,
+    #[arg(long, value_enum, default_value_t = BackendArg::Native)]
+    backend: BackendArg,
     /// Rig preset that films the clip.
     #[arg(long, default_value = "ring8")]
     rig: String,
@@ -87,23 +87,6 @@ fn bundled(rel: &str) -> PathBuf {
         .join(rel)
 }
 
-fn backend(name: &str) -> CliResult<BackendKind> {
-    match name {
-        "native" => Ok(BackendKind::Native),
-        "tract" => Ok(BackendKind::Tract),
-        #[cfg(feature = "ort")]
-        "ort" => Ok(BackendKind::Ort),
-        #[cfg(not(feature = "ort"))]
-        "ort" => Err(
-            "--backend ort: this build has no onnxruntime backend; build with \
-                      `--features ort`"
-                .to_string()
-                .into(),
-        ),
-        other => Err(format!("--backend {other}: expected native, tract or ort").into()),
-    }
-}
-
 pub fn run(a: DemoArgs) -> CliResult {
     if ![1, 2, 4].contains(&a.scale) {
         return Err(format!("--scale {}: expected 1, 2 or 4", a.scale).into());
@@ -115,7 +98,7 @@ pub fn run(a: DemoArgs) -> CliResult {
     let options = EngineOptions {
         scale: a.scale,
         backend: BackendOptions {
-            kind: backend(&a.backend)?,
+            kind: a.backend.runnable()?,
             ..Default::default()
         },
         ..Default::default()

@@ -34,7 +34,7 @@ use ndarray::ArrayViewMut3;
 use pvhpose::engine::{Engine, EngineOptions, Frame, Models};
 use pvhpose::resample::{self, OutputRange};
 use pvhpose::skeleton::Pose;
-use pvhpose::{BackendOptions, MatteView};
+use pvhpose::{BackendKind, BackendOptions, MatteView};
 use pvhpose_synth::body::{BodyModel, PosedBody};
 use pvhpose_synth::dataset;
 use pvhpose_synth::faults::FaultProfile;
@@ -161,6 +161,8 @@ pub struct EvalConfig {
     /// Each track keeps its left and right ([`EngineOptions::keep_facing`]); the raw
     /// measures are of the network's pose in the track's labelling.
     pub keep_facing: bool,
+    /// Which backend runs the networks.
+    pub backend: BackendKind,
     /// Threads for the data engine, the PVH and the networks.
     pub threads: usize,
     /// Where to leave a scene per split for `pvhpose view` (`DIR/<split>/`: the first
@@ -194,6 +196,7 @@ impl EvalConfig {
             native_scale: Some(1.0),
             fps: 30.0,
             keep_facing: false,
+            backend: BackendKind::default(),
             threads: 2,
             scene: None,
         }
@@ -417,6 +420,8 @@ pub struct Report {
     pub mocap: String,
     /// Models folder.
     pub models: String,
+    /// The backend that ran them.
+    pub backend: String,
     /// Fault profile.
     pub faults: String,
     /// Fraction of the rig's resolution the native PVH's mattes were filmed at.
@@ -859,6 +864,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                         scale,
                         models: Models::Dir(cfg.models.clone()),
                         backend: BackendOptions {
+                            kind: cfg.backend,
                             threads: cfg.threads,
                             ..Default::default()
                         },
@@ -1020,6 +1026,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         rig: cfg.rig.clone(),
         mocap: roots(&cfg.sources),
         models: cfg.models.display().to_string(),
+        backend: cfg.backend.to_string(),
         faults: cfg.faults.clone(),
         native_matte_scale: native_scale.unwrap_or(matte_scale),
         keep_facing: cfg.keep_facing,
@@ -1165,13 +1172,14 @@ pub fn markdown(r: &Report) -> String {
         })
         .collect();
     o += &format!(
-        "{} on {}: {} frames of {}; faults {}; models {}; motion {}; {}.\n\n",
+        "{} on {}: {} frames of {}; faults {}; models {} ({} backend); motion {}; {}.\n\n",
         r.tool,
         r.rig,
         r.frames,
         splits.join(", "),
         r.faults,
         r.models,
+        r.backend,
         r.mocap,
         if r.keep_facing {
             "tracks keep their left and right (raw = the network's pose in the track's labelling)"

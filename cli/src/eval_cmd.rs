@@ -9,6 +9,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use pvhpose_cli::eval::{self, Boxes, EvalConfig, SplitRun};
 use pvhpose_synth::library::Split;
 
+use crate::backend_arg::BackendArg;
 use crate::motion_args::MotionArgs;
 use crate::{plot, CliResult};
 
@@ -64,6 +65,10 @@ pub struct EvalArgs {
     /// frame by frame (off, the engine's default).
     #[arg(long, default_value = "off", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
     keep_facing: bool,
+    /// Network backend: native, tract or ort (for a trial model with ops the native
+    /// executor does not run); default: the engine's for this CPU.
+    #[arg(long, value_enum)]
+    backend: Option<BackendArg>,
     /// Threads.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -116,6 +121,10 @@ pub fn run(a: EvalArgs) -> CliResult {
         native_scale: Some(a.native_scale),
         fps: a.fps,
         keep_facing: a.keep_facing,
+        backend: match a.backend {
+            Some(b) => b.runnable()?,
+            None => pvhpose::BackendKind::default(),
+        },
         threads: a.threads,
         scene: None,
     };

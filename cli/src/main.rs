@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod backend_arg;
 mod bench_cmd;
 mod calib_cmd;
 mod clip_cmd;

@@ -13,6 +13,10 @@ Profiles:
   is the same for every scale, so one pose pre-training initialises x1, x2 and x4. The decoder's
   width at 32^3 and above shrinks with the scale to keep each model under 0.5 G multiply-adds.
 - `paper`, Table 1 as printed, for reference (see PaperAE).
+
+Pose heads of the rt profile (`head`): `fc`, the paper's fully-connected bottleneck, or `heat`,
+per-joint 3D heatmaps at 8^3 read by a soft-argmax (integral regression, Sun et al. 2018): the
+expected position under each joint's softmax. Both give the 78-D pose the decoder reads.
 """
 import torch
 import torch.nn as nn
@@ -56,6 +60,27 @@ def up_block(cin, cout, bn=True, act=True):
     return nn.Sequential(*layers, Shuffle3d(2))
 
 
+# The soft-argmax grid spans this many half box edges: 10 % of training poses have a joint past
+# the outermost voxel centre of the box itself (15/16), a few past its face (up to 1.1).
+HEAT_SPAN = 1.25
+HEAT_N = 8
+
+
+def heat_coords(n=HEAT_N, span=HEAT_SPAN):
+    """(3, n^3): the normalised (x, y, z) of each cell of a `[z][y][x]` heatmap, flattened."""
+    c = ((torch.arange(n) + 0.5) / n * 2 - 1) * span
+    z, y, x = torch.meshgrid(c, c, c, indexing="ij")
+    return torch.stack([x.reshape(-1), y.reshape(-1), z.reshape(-1)])
+
+
+def soft_argmax(logits, coords):
+    """(B, J, n, n, n) heatmap logits -> (B, 3J) expected positions (softmax over each joint's
+    cells), as Reshape, Softmax and Gemm."""
+    b, j = logits.shape[0], logits.shape[1]
+    p = torch.softmax(logits.reshape(b * j, -1), dim=-1)
+    return F.linear(p, coords).reshape(b, j * 3)
+
+
 # Decoder width at 32^3 per scale (and 2 channels at 64^3 for x2/x4): the multiply-add budget.
 RT_C32 = {1: 8, 2: 6, 4: 4}
 
@@ -91,9 +116,10 @@ def rot180_z(x, rev, zero):
 
 
 class RtAE(nn.Module):
-    def __init__(self, scale, bn=True, enc_res=0, tta=False, c32=None):
+    def __init__(self, scale, bn=True, enc_res=0, tta=False, c32=None, head="fc"):
         super().__init__()
         self.scale = scale
+        self.head_kind = head
         self.enc_res = enc_res
         self.c32 = c32 = c32 or RT_C32[scale]
         # Test-time augmentation: the pose is the mean of the encoder on the PVH and on the PVH
@@ -116,8 +142,15 @@ class RtAE(nn.Module):
         # skip is taken, 28 M multiply-adds) and the rest at 4^3 (14 M each).
         self.res8 = nn.Sequential(*[ResBlock(32, bn) for _ in range(min(enc_res, 1))])
         self.res4 = nn.Sequential(*[ResBlock(64, bn) for _ in range(max(enc_res - 1, 0))])
-        self.pose = nn.Sequential(nn.Flatten(), nn.Linear(64 * 64, 512), nn.ReLU(inplace=True),
-                                  nn.Linear(512, POSE_DIM))
+        if head == "fc":
+            self.pose = nn.Sequential(nn.Flatten(), nn.Linear(64 * 64, 512), nn.ReLU(inplace=True),
+                                      nn.Linear(512, POSE_DIM))
+        elif head == "heat":  # 4^3 features up to 8^3, meaned with the 8^3 skip, 26 heatmaps
+            self.heat = nn.ModuleDict({"up": up_block(64, 16, bn), "skip": conv_block(32, 16, 1, bn, k=1),
+                                       "out": nn.Conv3d(16, POSE_DIM // 3, 3, 1, 1)})
+            self.register_buffer("heat_coords", heat_coords(), persistent=False)
+        else:
+            raise ValueError(f"unknown pose head {head!r}")
         self.unpose = nn.Sequential(nn.Linear(POSE_DIM, 32 * 64), nn.ReLU(inplace=True))
         self.up8 = up_block(32, 32, bn)             # 32 @ 8^3, mean with skip
         self.d8 = conv_block(32, 32, 1, bn)
@@ -140,7 +173,13 @@ class RtAE(nn.Module):
         x = e["c8b"](e["c8a"](x))
         skip8 = x
         x = self.res4(e["c4b"](e["c4a"](self.res8(x))))
-        return self.pose(x), skip8, skip16
+        return self.pose_of(x, skip8), skip8, skip16
+
+    def pose_of(self, x4, skip8):
+        if self.head_kind == "fc":
+            return self.pose(x4)
+        h = self.heat
+        return soft_argmax(h["out"]((h["up"](x4) + h["skip"](skip8)) * 0.5), self.heat_coords)
 
     def mean_pose(self, x, pose):
         if not self.tta:
@@ -234,19 +273,23 @@ class PaperAE(nn.Module):
         return pose, torch.sigmoid(y)
 
 
-def build(profile, scale, bn=True, enc_res=0, c32=None, tta=False):
+def build(profile, scale, bn=True, enc_res=0, c32=None, tta=False, head="fc"):
     if profile == "rt":
-        return RtAE(scale, bn, enc_res, tta, c32=c32)
+        return RtAE(scale, bn, enc_res, tta, c32=c32, head=head)
+    if head != "fc":
+        raise ValueError("--head is for the rt profile")
     if profile == "paper":
         return PaperAE(scale)
     raise ValueError(f"unknown profile {profile!r}")
 
 
 def from_args(a):
-    """The network a train.py argument dict describes (older runs have no `enc_res`, `c32`, `tta`)."""
+    """The network a train.py argument dict describes (older runs have no `enc_res`, `c32`, `tta`,
+    `head`)."""
     if a.get("tta") and a["profile"] != "rt":
         raise ValueError("--tta is for the rt profile")
-    return build(a["profile"], a["scale"], a["norm"] == "bn", a.get("enc_res", 0), a.get("c32"), bool(a.get("tta")))
+    return build(a["profile"], a["scale"], a["norm"] == "bn", a.get("enc_res", 0), a.get("c32"), bool(a.get("tta")),
+                 a.get("head") or "fc")
 
 
 def input_scale(profile, scale):

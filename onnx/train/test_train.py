@@ -243,6 +243,53 @@ class TrainTest(unittest.TestCase):
         with self.assertRaises(ValueError):
             M.from_args({**ck["args"], "profile": "paper"})
 
+    def test_soft_argmax_reads_the_heatmap_cells(self):
+        import model as M
+        c = M.heat_coords()
+        n = M.HEAT_N
+        # a peaked heatmap at cell (x 1, y 6, z 3) reads that cell's centre; two equal peaks
+        # their midpoint; a flat one the box centre
+        lg = torch.full((1, 2, n, n, n), -1e4)
+        lg[0, 0, 3, 6, 1] = 0
+        lg[0, 1, 0, 0, 0] = lg[0, 1, 7, 7, 7] = 0
+        cell = lambda i: ((i + 0.5) / n * 2 - 1) * M.HEAT_SPAN
+        p = M.soft_argmax(lg, c).reshape(2, 3)
+        torch.testing.assert_close(p[0], torch.tensor([cell(1), cell(6), cell(3)]))
+        torch.testing.assert_close(p[1], torch.zeros(3), atol=1e-6, rtol=0)
+        torch.testing.assert_close(M.soft_argmax(torch.zeros(1, 1, n, n, n), c), torch.zeros(1, 3),
+                                   atol=1e-6, rtol=0)
+        self.assertAlmostEqual(float(c.max()), (1 - 1 / n) * M.HEAT_SPAN, places=6)  # outermost centre
+
+    def test_heat_head_trains_from_a_fc_model_and_exports(self):
+        import model as M
+        fc_out, heat_out = os.path.join(self.tmp.name, "fc-src"), os.path.join(self.tmp.name, "heat")
+        self.run_train(fc_out, "--scale", "1", "--steps", "2")
+        src = os.path.join(fc_out, "last.pt")
+        self.run_train(heat_out, "--scale", "1", "--head", "heat", "--tta", "--init-all", src, "--steps", "2")
+        ck = torch.load(os.path.join(heat_out, "last.pt"), map_location="cpu", weights_only=False)
+        net = M.from_args(ck["args"])
+        net.load_state_dict(ck["model"])
+        self.assertEqual(net.head_kind, "heat")
+        self.assertFalse(hasattr(net, "pose"))
+        path = os.path.join(self.tmp.name, "heat.onnx")
+        export.main(["--ckpt", os.path.join(heat_out, "last.pt"), "--out", path])
+        sess = export.session(path)
+        x = torch.rand(1, 1, 32, 32, 32)
+        net.eval()
+        with torch.no_grad():
+            want = net(x)
+        got = sess.run(None, {"pvh": x.numpy()})
+        np.testing.assert_allclose(got[0], want[0].numpy(), atol=1e-5)
+        np.testing.assert_allclose(got[1], want[1].numpy(), atol=1e-5)
+        # --fresh leaves the named head at its random start, the rest from --init-all
+        fresh = M.build("rt", 1)
+        hit, total = train.load_matching(fresh, src, ("pose",))
+        full = M.build("rt", 1)
+        self.assertEqual(train.load_matching(full, src)[0] - hit, sum(1 for k in full.state_dict() if k.startswith("pose.")))
+        s = torch.load(src, map_location="cpu", weights_only=False)["model"]
+        self.assertFalse(torch.equal(fresh.state_dict()["pose.1.weight"], s["pose.1.weight"]))
+        self.assertTrue(torch.equal(fresh.state_dict()["encoder.c32.0.weight"], s["encoder.c32.0.weight"]))
+
     def test_ema_averages_and_resumes(self):
         import model as M
         torch.manual_seed(2)

@@ -68,6 +68,10 @@ def parse(argv=None):
     ap.add_argument("--enc-res", type=int, default=0, help="rt: residual blocks added to the encoder (1 at 8^3, "
                     "the rest at 4^3; identity at start, so --init from a plain encoder keeps its function)")
     ap.add_argument("--c32", type=int, help="rt: decoder channels at 32^3 (default 8 / 6 / 4 for x1 / x2 / x4)")
+    ap.add_argument("--head", default="fc", choices=["fc", "heat"], help="rt: the pose head, the paper's "
+                    "fully-connected bottleneck or per-joint 3D heatmaps with a soft-argmax (model.py)")
+    ap.add_argument("--fresh", nargs="+", default=[], help="with --init-all: sub-modules (e.g. pose) left at "
+                    "their random initialisation, to compare heads from the same start")
     ap.add_argument("--norm", default="bn", choices=["bn", "none"], help="rt: BatchNorm (folded at export) or none")
     ap.add_argument("--data", nargs="+", help="training data set folder(s)")
     ap.add_argument("--val", nargs="+", help="validation data set folder(s)")
@@ -175,7 +179,7 @@ def save(path, state):
 
 
 # The sub-modules the encoder stage trains and an encoder checkpoint initialises (rt and paper).
-ENCODER_PARTS = ("encoder", "pose", "res8", "res4")
+ENCODER_PARTS = ("encoder", "pose", "heat", "res8", "res4")
 
 
 def load_encoder(net, path):
@@ -184,18 +188,20 @@ def load_encoder(net, path):
     own = net.state_dict()
     mine = [k for k in own if k.split(".")[0] in ENCODER_PARTS]
     keys = [k for k in mine if k in src and src[k].shape == own[k].shape]
-    # Residual blocks this net adds to a plain encoder keep their identity initialisation.
-    missing = [k for k in mine if k not in keys and not k.startswith("res")]
+    # Residual blocks this net adds to a plain encoder keep their identity initialisation, a
+    # heatmap head its random one.
+    missing = [k for k in mine if k not in keys and not k.startswith(("res", "heat"))]
     if missing:
         raise ValueError(f"{path}: no matching {missing[:3]}... for this model's encoder")
     net.load_state_dict({**own, **{k: src[k] for k in keys}})
 
 
-def load_matching(net, path):
-    """Copy every tensor of `path`'s model whose name and shape match `net`'s; returns how many."""
+def load_matching(net, path, fresh=()):
+    """Copy every tensor of `path`'s model whose name and shape match `net`'s, except those of the
+    sub-modules in `fresh`; returns how many."""
     src = torch.load(path, map_location="cpu", weights_only=False)["model"]
     own = net.state_dict()
-    hit = {k: v for k, v in src.items() if k in own and own[k].shape == v.shape}
+    hit = {k: v for k, v in src.items() if k in own and own[k].shape == v.shape and k.split(".")[0] not in fresh}
     if not any(k.startswith("encoder.") for k in hit):
         raise ValueError(f"{path}: no encoder layer matches this model")
     net.load_state_dict({**own, **hit})
@@ -238,7 +244,7 @@ def main(argv=None):
         step, epoch, pos, elapsed, best = ck["step"], ck["epoch"], ck["pos"], ck["elapsed"], ck["best"]
     else:  # --init-all first, then --init: a trained full model with a newer encoder
         if getattr(a, "init_all", None):
-            hit, total = load_matching(net, a.init_all)
+            hit, total = load_matching(net, a.init_all, getattr(a, "fresh", ()))
             print(f"initialised {hit} of {total} tensors from {a.init_all}", flush=True)
         if a.init:
             load_encoder(net, a.init)
