@@ -262,17 +262,17 @@ class TrainTest(unittest.TestCase):
 
     def test_heat_head_trains_from_a_fc_model_and_exports(self):
         import model as M
-        fc_out, heat_out = os.path.join(self.tmp.name, "fc-src"), os.path.join(self.tmp.name, "heat")
-        self.run_train(fc_out, "--scale", "1", "--steps", "2")
-        src = os.path.join(fc_out, "last.pt")
-        self.run_train(heat_out, "--scale", "1", "--head", "heat", "--tta", "--init-all", src, "--steps", "2")
+        torch.manual_seed(5)
+        src, heat_out = os.path.join(self.tmp.name, "fc-src.pt"), os.path.join(self.tmp.name, "heat")
+        torch.save({"model": M.build("rt", 1).state_dict()}, src)  # an FC model, as round 4's files
+        self.run_train(heat_out, "--scale", "1", "--head", "heat", "--tta", "--init-all", src, "--steps", "1")
         ck = torch.load(os.path.join(heat_out, "last.pt"), map_location="cpu", weights_only=False)
         net = M.from_args(ck["args"])
         net.load_state_dict(ck["model"])
         self.assertEqual(net.head_kind, "heat")
         self.assertFalse(hasattr(net, "pose"))
         path = os.path.join(self.tmp.name, "heat.onnx")
-        export.main(["--ckpt", os.path.join(heat_out, "last.pt"), "--out", path])
+        export.main(["--ckpt", os.path.join(heat_out, "last.pt"), "--out", path, "--samples", "1"])
         sess = export.session(path)
         x = torch.rand(1, 1, 32, 32, 32)
         net.eval()
