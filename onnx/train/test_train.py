@@ -298,10 +298,15 @@ class TrainTest(unittest.TestCase):
         train.update_ema(a, b, 0.25)
         torch.testing.assert_close(a.pose[1].weight, 0.25 * w_a + 0.75 * w_b)
         out = os.path.join(self.tmp.name, "ema")
-        self.run_train(out, "--stage", "encoder", "--enc-res", "2", "--ema", "0.9", "--steps", "6")
-        losses = self.run_train(out, "--resume", "--steps", "10")
+        self.run_train(out, "--stage", "encoder", "--enc-res", "2", "--ema", "0.9", "--steps", "6",
+                       "--lr", "1e-3", "--cosine-steps", "12")
+        # resumed on a longer schedule: the last step's rate is the new schedule's, not the old
+        losses = self.run_train(out, "--resume", "--steps", "10", "--cosine-steps", "40")
         self.assertEqual(len(losses), 10)
         ck = torch.load(os.path.join(out, "last.pt"), map_location="cpu", weights_only=False)
+        self.assertEqual(ck["args"]["cosine_steps"], 40)
+        want = 1e-3 * (0.05 + 0.95 * 0.5 * (1 + np.cos(np.pi * 9 / 40)))
+        self.assertAlmostEqual(ck["optimizer"]["param_groups"][0]["lr"], want, places=12)
         key = "pose.1.weight"
         self.assertFalse(torch.equal(ck["model"][key], ck["raw_model"][key]))  # averaged != raw
         net = M.from_args(ck["args"])

@@ -212,11 +212,13 @@ def main(argv=None):
     a = parse(argv)
     last = os.path.join(a.out, "last.pt")
     ck = None
-    if a.resume:  # the run's own arguments, except the budget and (if given) the data paths
+    if a.resume:  # the run's own arguments, except the budget, (if given) the data paths and the schedule
         ck = torch.load(last, map_location="cpu", weights_only=False)
         saved = argparse.Namespace(**ck["args"])
         saved.resume, saved.minutes, saved.steps, saved.out = True, a.minutes, a.steps, a.out
         saved.data, saved.val = a.data or saved.data, a.val or saved.val
+        if a.cosine_steps:  # a longer schedule for a run that stopped early on its budget
+            saved.cosine_steps = a.cosine_steps
         a = saved
     if not a.data or not a.val:
         raise SystemExit("--data and --val are needed (or --resume with a checkpoint that has them)")
