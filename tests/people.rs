@@ -163,7 +163,7 @@ fn a_child_crouching_beside_an_adult_both_found_and_tracked() {
 
     let mut engine = Engine::new(rig, EngineOptions::default()).unwrap();
     let mut tracks: Vec<[u64; 2]> = Vec::new();
-    for s in &samples {
+    for (k, s) in samples.iter().enumerate() {
         let mattes = film(rig, &[(&adult, s.joints_world), (&child, kid)]);
         let v = views(rig, &mattes);
         let people = engine.process(&Frame::new(&v)).unwrap();
@@ -187,6 +187,7 @@ fn a_child_crouching_beside_an_adult_both_found_and_tracked() {
         );
         let (ta, da) = nearest(adult_pelvis);
         let (tc, dc) = nearest(kid_pelvis);
+        println!("frame {k}: pelvis errors {da:.3} m (adult), {dc:.3} m (child)");
         assert!(
             da < 0.25 && dc < 0.25,
             "pelvis errors {da:.2} m and {dc:.2} m"

@@ -29,7 +29,8 @@ pub struct MotionArgs {
     /// before the split file's.
     #[arg(long = "clip-split")]
     pub clip_split: Vec<String>,
-    /// Bodies: seen, unseen or hard (children and large adults); default: the split's.
+    /// Bodies: seen, unseen, hard (test-hard's children and large adults) or seen-hard
+    /// (training's own children and large adults); default: the split's.
     #[arg(long, value_parser = parse_bodies)]
     pub bodies: Option<Bodies>,
     /// Up to this many props beside the subject (default: test-hard 2, others 0).

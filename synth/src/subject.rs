@@ -7,7 +7,10 @@
 //! validation and test-seen; ids from [`UNSEEN_BASE`] only in test-unseen; ids from
 //! [`HARD_BASE`] (children from 5 to 10 years and large adults, every one a MakeHuman
 //! body whose own skeleton the motion is retargeted to) only in test-hard, unless the
-//! user names the bodies of a split ([`Bodies`]).
+//! user names the bodies of a split ([`Bodies`]). Ids from [`SEEN_HARD_BASE`] are
+//! training's own children and large adults, made the same way but other bodies (and
+//! children down to 0.8 m), so that a model can learn small people while test-hard's
+//! bodies stay held out.
 
 use pvhpose::skeleton::{Joint, Pose, NUM_JOINTS, PARENTS};
 use rand::RngExt;
@@ -29,6 +32,13 @@ pub const HARD_SUBJECTS: u32 = 8;
 pub const HARD_CHILDREN: u32 = 5;
 /// First test-hard subject id.
 pub const HARD_BASE: u32 = 2000;
+/// Number of training children and large adults ([`Bodies::SeenHard`]):
+/// [`SEEN_HARD_CHILDREN`] children, then large adults.
+pub const SEEN_HARD_SUBJECTS: u32 = 10;
+/// How many of the training children and large adults are children.
+pub const SEEN_HARD_CHILDREN: u32 = 6;
+/// First id of the training children and large adults.
+pub const SEEN_HARD_BASE: u32 = 3000;
 /// Seed of the subject generator (fixed: subjects do not depend on a run's seed).
 const SUBJECT_SEED: u64 = 0x5EED_B0D1;
 
@@ -122,7 +132,11 @@ impl Subject {
     /// unreadable.
     pub fn new(id: u32) -> crate::Result<Subject> {
         if (HARD_BASE..HARD_BASE + HARD_SUBJECTS).contains(&id) {
-            return Subject::hard(id);
+            return Subject::own_skeleton(id, id - HARD_BASE < HARD_CHILDREN, (1.0, 1.5));
+        }
+        if (SEEN_HARD_BASE..SEEN_HARD_BASE + SEEN_HARD_SUBJECTS).contains(&id) {
+            let child = id - SEEN_HARD_BASE < SEEN_HARD_CHILDREN;
+            return Subject::own_skeleton(id, child, (1.1, 1.7));
         }
         let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
         let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
@@ -170,13 +184,13 @@ impl Subject {
         })
     }
 
-    /// A test-hard subject: a child of 5 to 10 years (MakeHuman youth 1 to 1.5) or a
-    /// large adult (weight 0.85 to 1, height 0.55 to 0.75: about 1.75 to 2 m), with the
-    /// body's own bone lengths.
-    fn hard(id: u32) -> crate::Result<Subject> {
+    /// A child (MakeHuman `youth` drawn from `youth`: 1 to 1.5 is 5.5 to 10 years, 1.1
+    /// to 1.7 is 3.7 to 9) or a large adult (weight 0.85 to 1, height 0.55 to 0.75: about
+    /// 1.75 to 2 m), with the body's own bone lengths: test-hard's bodies and training's
+    /// own.
+    fn own_skeleton(id: u32, child: bool, youth: (f64, f64)) -> crate::Result<Subject> {
         let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
         let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
-        let child = id - HARD_BASE < HARD_CHILDREN;
         let shape = if child {
             Shape {
                 gender: u(0.0, 1.0),
@@ -185,7 +199,7 @@ impl Subject {
                 muscle: u(0.3, 0.7),
                 height: u(0.3, 0.7),
                 proportions: u(0.3, 0.8),
-                youth: u(1.0, 1.5),
+                youth: u(youth.0, youth.1),
             }
         } else {
             Shape {
@@ -299,6 +313,8 @@ pub enum Bodies {
     Unseen,
     /// Children and large adults with their own skeletons (test-hard).
     Hard,
+    /// Training's own children and large adults: other bodies than test-hard's.
+    SeenHard,
 }
 
 impl Bodies {
@@ -317,6 +333,7 @@ impl Bodies {
             Bodies::Seen => (0..SEEN_SUBJECTS).collect(),
             Bodies::Unseen => (UNSEEN_BASE..UNSEEN_BASE + UNSEEN_SUBJECTS).collect(),
             Bodies::Hard => (HARD_BASE..HARD_BASE + HARD_SUBJECTS).collect(),
+            Bodies::SeenHard => (SEEN_HARD_BASE..SEEN_HARD_BASE + SEEN_HARD_SUBJECTS).collect(),
         }
     }
 }
@@ -328,9 +345,10 @@ impl std::str::FromStr for Bodies {
             "seen" => Ok(Bodies::Seen),
             "unseen" => Ok(Bodies::Unseen),
             "hard" => Ok(Bodies::Hard),
+            "seen-hard" => Ok(Bodies::SeenHard),
             _ => Err(crate::Error::arg(
                 "bodies",
-                format!("`{s}`; expected seen, unseen or hard"),
+                format!("`{s}`; expected seen, unseen, hard or seen-hard"),
             )),
         }
     }

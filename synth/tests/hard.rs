@@ -11,7 +11,10 @@ use pvhpose_synth::library::{Sources, Split};
 use pvhpose_synth::rigs;
 use pvhpose_synth::rng::rng_for;
 use pvhpose_synth::sample::{Generator, SampleConfig, Scene, SequenceConfig};
-use pvhpose_synth::subject::{Bodies, Subject, HARD_BASE, HARD_CHILDREN, HARD_SUBJECTS};
+use pvhpose_synth::subject::{
+    Bodies, Subject, HARD_BASE, HARD_CHILDREN, HARD_SUBJECTS, SEEN_HARD_BASE, SEEN_HARD_CHILDREN,
+    SEEN_HARD_SUBJECTS,
+};
 
 fn data(p: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -178,8 +181,44 @@ fn augmented_poses_are_plausible_and_differ() {
 
 #[test]
 fn hard_subjects_are_children_and_large_adults_with_their_own_skeletons() {
-    let ids = Bodies::Hard.ids();
-    assert_eq!(ids.len(), HARD_SUBJECTS as usize);
+    own_skeletons(Bodies::Hard, HARD_SUBJECTS, HARD_BASE, HARD_CHILDREN);
+}
+
+#[test]
+fn training_has_children_and_large_adults_of_its_own() {
+    let seen = own_skeletons(
+        Bodies::SeenHard,
+        SEEN_HARD_SUBJECTS,
+        SEEN_HARD_BASE,
+        SEEN_HARD_CHILDREN,
+    );
+    let hard = own_skeletons(Bodies::Hard, HARD_SUBJECTS, HARD_BASE, HARD_CHILDREN);
+    // Other bodies than test-hard's, so that test-hard stays held out.
+    for (s, _) in &seen {
+        assert!(!Bodies::Hard.ids().contains(&s.id));
+        assert!(hard.iter().all(|(h, _)| h.body_kind != s.body_kind));
+    }
+    // Children smaller than test-hard's smallest too (down to the 0.9 m child of
+    // tests/people.rs, whose joints span 0.83 m standing).
+    let child = |v: &[(Subject, f32)]| {
+        v.iter()
+            .filter(|(s, _)| s.body_kind.contains("child"))
+            .map(|(_, h)| *h)
+            .collect::<Vec<_>>()
+    };
+    let smallest = |v: &[f32]| v.iter().copied().fold(f32::MAX, f32::min);
+    assert!(smallest(&child(&seen)) < 0.83, "{:?}", child(&seen));
+    assert!(smallest(&child(&seen)) < smallest(&child(&hard)));
+    assert_eq!("seen-hard".parse::<Bodies>().unwrap(), Bodies::SeenHard);
+}
+
+/// Checks `bodies` are `n` subjects from `base`, `children` children then large adults,
+/// each posed with its own bone lengths; returns each with its standing height.
+fn own_skeletons(bodies: Bodies, n: u32, base: u32, children: u32) -> Vec<(Subject, f32)> {
+    let ids = bodies.ids();
+    assert_eq!(ids.len(), n as usize);
+    assert_eq!(ids[0], base);
+    let mut out = Vec::new();
     let pose = frames(Split::TestUnseen)[5];
     let leg = |p: &Pose| {
         let d = |a: Joint, b: Joint| {
@@ -206,7 +245,7 @@ fn hard_subjects_are_children_and_large_adults_with_their_own_skeletons() {
                 "subject {id} bone {c}: {d} vs {len}"
             );
         }
-        let child = id - HARD_BASE < HARD_CHILDREN;
+        let child = id - base < children;
         println!(
             "{id}: {} standing {:.2} m, leg {:.2}",
             s.body_kind,
@@ -216,12 +255,20 @@ fn hard_subjects_are_children_and_large_adults_with_their_own_skeletons() {
         if child {
             assert!(s.body_kind.contains("child"));
             assert!(height(&posed) < 1.45, "a child's stature");
-            assert!(leg(&posed) < 0.9 * leg(&pose), "a child's legs");
+            assert!(
+                leg(&posed) < 0.9 * leg(&pose),
+                "a child's legs: {} of {}",
+                leg(&posed),
+                leg(&pose)
+            );
         } else {
             assert!(s.body_kind.contains("large adult"));
             assert!(height(&posed) > 1.6, "a large adult's stature");
         }
+        let h = height(&posed);
+        out.push((s, h));
     }
+    out
 }
 
 #[test]
