@@ -340,7 +340,7 @@ fn synth_makes_test_hard_from_two_folders_with_a_split_rule() {
         tmp.to_str().unwrap(),
     ]);
     assert!(
-        String::from_utf8_lossy(&res.stderr).contains("expected seen, unseen or hard"),
+        String::from_utf8_lossy(&res.stderr).contains("expected seen, unseen, hard or seen-hard"),
         "{}",
         String::from_utf8_lossy(&res.stderr)
     );
