@@ -9,7 +9,7 @@
 //! body whose own skeleton the motion is retargeted to) only in test-hard, unless the
 //! user names the bodies of a split ([`Bodies`]). Ids from [`SEEN_HARD_BASE`] are
 //! training's own children and large adults, made the same way but other bodies (and
-//! children down to 0.8 m), so that a model can learn small people while test-hard's
+//! children down to 0.87 m), so that a model can learn small people while test-hard's
 //! bodies stay held out.
 
 use pvhpose::skeleton::{Joint, Pose, NUM_JOINTS, PARENTS};
@@ -39,6 +39,37 @@ pub const SEEN_HARD_SUBJECTS: u32 = 10;
 pub const SEEN_HARD_CHILDREN: u32 = 6;
 /// First id of the training children and large adults.
 pub const SEEN_HARD_BASE: u32 = 3000;
+/// A set of bodies with their own skeletons: ids `base..base + subjects`, the first
+/// `children` of them children (MakeHuman `youth` drawn from `youth`), the rest large
+/// adults. One description serves test-hard's set and training's, so that the two differ
+/// only in their numbers.
+struct OwnSkeletons {
+    base: u32,
+    subjects: u32,
+    children: u32,
+    youth: (f64, f64),
+}
+
+impl OwnSkeletons {
+    fn ids(&self) -> std::ops::Range<u32> {
+        self.base..self.base + self.subjects
+    }
+}
+
+/// test-hard's children (5.5 to 10 years) and large adults.
+const HARD_SET: OwnSkeletons = OwnSkeletons {
+    base: HARD_BASE,
+    subjects: HARD_SUBJECTS,
+    children: HARD_CHILDREN,
+    youth: (1.0, 1.5),
+};
+/// Training's own children (3.7 to 9 years) and large adults.
+const SEEN_HARD_SET: OwnSkeletons = OwnSkeletons {
+    base: SEEN_HARD_BASE,
+    subjects: SEEN_HARD_SUBJECTS,
+    children: SEEN_HARD_CHILDREN,
+    youth: (1.1, 1.7),
+};
 /// Seed of the subject generator (fixed: subjects do not depend on a run's seed).
 const SUBJECT_SEED: u64 = 0x5EED_B0D1;
 
@@ -131,12 +162,10 @@ impl Subject {
     /// Subject `id`, deterministic. Fails only if the embedded MakeHuman asset is
     /// unreadable.
     pub fn new(id: u32) -> crate::Result<Subject> {
-        if (HARD_BASE..HARD_BASE + HARD_SUBJECTS).contains(&id) {
-            return Subject::own_skeleton(id, id - HARD_BASE < HARD_CHILDREN, (1.0, 1.5));
-        }
-        if (SEEN_HARD_BASE..SEEN_HARD_BASE + SEEN_HARD_SUBJECTS).contains(&id) {
-            let child = id - SEEN_HARD_BASE < SEEN_HARD_CHILDREN;
-            return Subject::own_skeleton(id, child, (1.1, 1.7));
+        for set in [&HARD_SET, &SEEN_HARD_SET] {
+            if set.ids().contains(&id) {
+                return Subject::own_skeleton(id, id - set.base < set.children, set.youth);
+            }
         }
         let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
         let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
@@ -184,10 +213,9 @@ impl Subject {
         })
     }
 
-    /// A child (MakeHuman `youth` drawn from `youth`: 1 to 1.5 is 5.5 to 10 years, 1.1
-    /// to 1.7 is 3.7 to 9) or a large adult (weight 0.85 to 1, height 0.55 to 0.75: about
-    /// 1.75 to 2 m), with the body's own bone lengths: test-hard's bodies and training's
-    /// own.
+    /// A child (MakeHuman `youth` drawn from `youth`) or a large adult (weight 0.85 to 1,
+    /// height 0.55 to 0.75: about 1.75 to 2 m), with the body's own bone lengths
+    /// ([`OwnSkeletons`]).
     fn own_skeleton(id: u32, child: bool, youth: (f64, f64)) -> crate::Result<Subject> {
         let mut r = rng_for(SUBJECT_SEED, &[id as u64]);
         let mut u = |lo: f64, hi: f64| lo + (hi - lo) * r.random::<f64>();
@@ -332,8 +360,8 @@ impl Bodies {
         match self {
             Bodies::Seen => (0..SEEN_SUBJECTS).collect(),
             Bodies::Unseen => (UNSEEN_BASE..UNSEEN_BASE + UNSEEN_SUBJECTS).collect(),
-            Bodies::Hard => (HARD_BASE..HARD_BASE + HARD_SUBJECTS).collect(),
-            Bodies::SeenHard => (SEEN_HARD_BASE..SEEN_HARD_BASE + SEEN_HARD_SUBJECTS).collect(),
+            Bodies::Hard => HARD_SET.ids().collect(),
+            Bodies::SeenHard => SEEN_HARD_SET.ids().collect(),
         }
     }
 }
