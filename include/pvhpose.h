@@ -400,6 +400,14 @@ pvh_status pvh_engine_options_set_smoothing(struct pvh_engine_options *options, 
 // `options` is NULL or live settings used by no other thread now.
 pvh_status pvh_engine_options_set_keep_facing(struct pvh_engine_options *options, bool keep_facing);
 
+// Whether a small person's box shrinks to their size (on by default): a person whose
+// hull is well below an adult's is boxed smaller, so that the network sees them at an
+// adult's size.
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_zoom(struct pvh_engine_options *options, bool zoom);
+
 // Most people processed per frame, largest first (1 to 64).
 //
 // # Safety

@@ -1,6 +1,7 @@
 //! The subject search on people of every size, and no ghosts, with the data engine: a
-//! 0.9 m body crouching beside an adult (both found, two distinct stable tracks), an
-//! adult lying on the floor, and a 500-frame held-out run through a hull of two tolerated
+//! 0.9 m body crouching beside an adult (both found, two distinct stable tracks, the
+//! child boxed to their size and read better so), an adult lying on the floor (keeping
+//! the model's box), and a 500-frame held-out run through a hull of two tolerated
 //! views (`robust:2`), which leaves components no person makes where views disagree.
 
 use nalgebra::{Point3, Vector3};
@@ -9,6 +10,7 @@ use pvhpose::front::{FrontEnd, FrontOptions};
 use pvhpose::locate::LocateOptions;
 use pvhpose::pvh::Combine;
 use pvhpose::skeleton::{Joint, Pose};
+use pvhpose::zoom::ZoomOptions;
 use pvhpose::{MatteView, Rig};
 use pvhpose_synth::body::{BodyModel, PosedBody};
 use pvhpose_synth::dataset;
@@ -162,10 +164,40 @@ fn a_child_crouching_beside_an_adult_both_found_and_tracked() {
     assert!(found.len() == 2 && small < 0.03, "{found:?}");
 
     let mut engine = Engine::new(rig, EngineOptions::default()).unwrap();
+    // The same frames with every box at the model's edge.
+    let mut fixed = Engine::new(
+        rig,
+        EngineOptions {
+            zoom: ZoomOptions {
+                enabled: false,
+                ..Default::default()
+            },
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let edge = engine.options().locate.box_edge;
+    let mpjpe = |p: &Pose| {
+        p.iter()
+            .zip(&kid)
+            .map(|(a, b)| dist(*a, Point3::new(b[0] as f64, b[1] as f64, b[2] as f64)))
+            .sum::<f64>()
+            / p.len() as f64
+    };
+    let (mut zoomed_err, mut fixed_err) = (0.0, 0.0);
     let mut tracks: Vec<[u64; 2]> = Vec::new();
     for (k, s) in samples.iter().enumerate() {
         let mattes = film(rig, &[(&adult, s.joints_world), (&child, kid)]);
         let v = views(rig, &mattes);
+        let kept = fixed.process(&Frame::new(&v)).unwrap();
+        assert!(kept.iter().all(|p| p.grid.edge() == edge));
+        let child_kept = kept
+            .iter()
+            .min_by(|a, b| {
+                dist(a.joints_raw[0], kid_pelvis).total_cmp(&dist(b.joints_raw[0], kid_pelvis))
+            })
+            .unwrap();
+        fixed_err += mpjpe(&child_kept.joints_raw);
         let people = engine.process(&Frame::new(&v)).unwrap();
         let adult_pelvis = Point3::new(
             s.joints_world[0][0] as f64,
@@ -187,7 +219,16 @@ fn a_child_crouching_beside_an_adult_both_found_and_tracked() {
         );
         let (ta, da) = nearest(adult_pelvis);
         let (tc, dc) = nearest(kid_pelvis);
-        println!("frame {k}: pelvis errors {da:.3} m (adult), {dc:.3} m (child)");
+        // The adult keeps the model's box; the child's shrinks to their size.
+        let box_of = |t: u64| people.iter().find(|q| q.track_id == t).unwrap();
+        let (adult_box, child_box) = (box_of(ta).grid.edge(), box_of(tc).grid.edge());
+        assert_eq!(adult_box, edge);
+        assert!(child_box < 0.87 * edge, "child's box {child_box:.2} m");
+        zoomed_err += mpjpe(&box_of(tc).joints_raw);
+        println!(
+            "frame {k}: pelvis errors {da:.3} m (adult), {dc:.3} m (child); the child's box \
+             {child_box:.2} m"
+        );
         assert!(
             da < 0.25 && dc < 0.25,
             "pelvis errors {da:.2} m and {dc:.2} m"
@@ -196,6 +237,15 @@ fn a_child_crouching_beside_an_adult_both_found_and_tracked() {
         tracks.push([ta, tc]);
     }
     assert!(tracks.iter().all(|t| *t == tracks[0]), "{tracks:?}");
+    // The network reads the child better on a box their size.
+    let n = samples.len() as f64;
+    let (zoomed_err, fixed_err) = (zoomed_err / n, fixed_err / n);
+    println!(
+        "the child's raw MPJPE: {:.1} mm on a box their size, {:.1} mm on the model's",
+        zoomed_err * 1e3,
+        fixed_err * 1e3
+    );
+    assert!(zoomed_err < fixed_err, "{zoomed_err} against {fixed_err}");
 }
 
 #[test]
@@ -229,6 +279,12 @@ fn an_adult_lying_on_the_floor_is_found() {
         found[0].height, found[0].volume
     );
     assert!(found[0].height < 0.6, "{}", found[0].height);
+    // Lying down changes the hull's height, not its volume: the adult keeps the model's
+    // box (a box shrunk by height would cut them in half).
+    let mut engine = Engine::new(rig, EngineOptions::default()).unwrap();
+    let people = engine.process(&Frame::new(&v)).unwrap();
+    assert_eq!(people.len(), 1);
+    assert_eq!(people[0].grid.edge(), engine.options().locate.box_edge);
 }
 
 /// Frames with a component that is no person, and frames where the person was missed,

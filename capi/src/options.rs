@@ -243,6 +243,26 @@ pub unsafe extern "C" fn pvh_engine_options_set_keep_facing(
     }
 }
 
+/// Whether a small person's box shrinks to their size (on by default): a person whose
+/// hull is well below an adult's is boxed smaller, so that the network sees them at an
+/// adult's size.
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_zoom(
+    options: *mut pvh_engine_options,
+    zoom: bool,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.zoom.enabled = zoom;
+            Ok(())
+        })
+    }
+}
+
 /// Most people processed per frame, largest first (1 to 64).
 ///
 /// # Safety
@@ -412,6 +432,7 @@ mod tests {
                 ),
                 (pvh_engine_options_set_tolerate(o, 2), "tolerate"),
                 (pvh_engine_options_set_keep_facing(o, true), "keep_facing"),
+                (pvh_engine_options_set_zoom(o, false), "zoom"),
             ] {
                 assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
             }
@@ -420,6 +441,7 @@ mod tests {
             assert_eq!((*o).options.locate.max_volume, 2.0);
             assert_eq!((*o).options.full_search_every, 3);
             assert!((*o).options.keep_facing);
+            assert!(!(*o).options.zoom.enabled);
             assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
             pvh_engine_options_set_tolerate(o, 0);
             assert_eq!((*o).options.combine, sdk::Combine::Product);

@@ -161,6 +161,8 @@ pub struct EvalConfig {
     /// Each track keeps its left and right ([`EngineOptions::keep_facing`]); the raw
     /// measures are of the network's pose in the track's labelling.
     pub keep_facing: bool,
+    /// A small person's box shrinks to their size ([`EngineOptions::zoom`]).
+    pub zoom: bool,
     /// Which backend runs the networks.
     pub backend: BackendKind,
     /// Threads for the data engine, the PVH and the networks.
@@ -196,6 +198,7 @@ impl EvalConfig {
             native_scale: Some(1.0),
             fps: 30.0,
             keep_facing: false,
+            zoom: true,
             backend: BackendKind::default(),
             threads: 2,
             scene: None,
@@ -428,6 +431,8 @@ pub struct Report {
     pub native_matte_scale: f64,
     /// Whether tracks kept their left and right ([`EvalConfig::keep_facing`]).
     pub keep_facing: bool,
+    /// Whether small people's boxes shrank to their size ([`EvalConfig::zoom`]).
+    pub zoom: bool,
     /// Frames per split.
     pub frames: usize,
     /// The splits.
@@ -870,6 +875,10 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                         },
                         smoothing: with_lstm,
                         keep_facing: cfg.keep_facing,
+                        zoom: pvhpose::zoom::ZoomOptions {
+                            enabled: cfg.zoom,
+                            ..Default::default()
+                        },
                         threads: cfg.threads,
                         locate: pvhpose::locate::LocateOptions {
                             box_edge: edge,
@@ -1030,6 +1039,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         faults: cfg.faults.clone(),
         native_matte_scale: native_scale.unwrap_or(matte_scale),
         keep_facing: cfg.keep_facing,
+        zoom: cfg.zoom,
         frames: cfg.frames,
         splits: infos,
         rows,
@@ -1172,7 +1182,7 @@ pub fn markdown(r: &Report) -> String {
         })
         .collect();
     o += &format!(
-        "{} on {}: {} frames of {}; faults {}; models {} ({} backend); motion {}; {}.\n\n",
+        "{} on {}: {} frames of {}; faults {}; models {} ({} backend); motion {}; {}; {}.\n\n",
         r.tool,
         r.rig,
         r.frames,
@@ -1185,6 +1195,11 @@ pub fn markdown(r: &Report) -> String {
             "tracks keep their left and right (raw = the network's pose in the track's labelling)"
         } else {
             "left and right as the network reads each frame"
+        },
+        if r.zoom {
+            "small people's boxes shrink to their size"
+        } else {
+            "every box at the model's edge"
         }
     );
     o += "MPJPE: mean per-joint position error, mm (26 joints; H36M-17: the Human3.6M 17-joint \

@@ -65,6 +65,10 @@ pub struct EvalArgs {
     /// frame by frame (off, the engine's default).
     #[arg(long, default_value = "off", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
     keep_facing: bool,
+    /// A small person's box shrinks to their size (on, the engine's default), or every
+    /// box has the model's edge (off).
+    #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
+    zoom: bool,
     /// Network backend: native, tract or ort (for a trial model with ops the native
     /// executor does not run); default: the engine's for this CPU.
     #[arg(long, value_enum)]
@@ -121,6 +125,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         native_scale: Some(a.native_scale),
         fps: a.fps,
         keep_facing: a.keep_facing,
+        zoom: a.zoom,
         backend: match a.backend {
             Some(b) => b.runnable()?,
             None => pvhpose::BackendKind::default(),

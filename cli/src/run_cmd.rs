@@ -91,6 +91,10 @@ pub struct RunArgs {
     /// each frame).
     #[arg(long)]
     keep_facing: bool,
+    /// Keep every person's box at the model's edge (by default a small person's shrinks
+    /// to their size, so that the network sees them at an adult's).
+    #[arg(long)]
+    no_zoom: bool,
     /// Also write each person's volume as a PLY mesh every N frames (`every:N`).
     #[arg(long, value_parser = parse_every)]
     mesh: Option<u64>,
@@ -302,6 +306,10 @@ pub fn run(a: RunArgs) -> CliResult {
         scale: a.scale,
         smoothing: !a.no_smoothing,
         keep_facing: a.keep_facing,
+        zoom: pvhpose::zoom::ZoomOptions {
+            enabled: !a.no_zoom,
+            ..Default::default()
+        },
         combine: a.combine,
         max_people: a.max_people,
         full_search_every: a.full_search_every,

@@ -45,6 +45,7 @@ use crate::rig::Rig;
 use crate::skeleton::{Pose, NUM_JOINTS};
 use crate::track::{Tracker, HISTORY};
 use crate::workers::Workers;
+use crate::zoom::{HullSize, ZoomOptions};
 
 /// Voxels a side of the networks' input.
 pub const INPUT_RES: usize = 32;
@@ -106,6 +107,8 @@ pub struct EngineOptions {
     pub track_radius: f64,
     /// Background subtraction for [`Engine::process_images`].
     pub background: BackgroundOptions,
+    /// A small person's box shrinks to their size ([`crate::zoom`]); on by default.
+    pub zoom: ZoomOptions,
 }
 
 impl Default for EngineOptions {
@@ -124,6 +127,7 @@ impl Default for EngineOptions {
             full_search_every: 10,
             track_radius: 0.5,
             background: BackgroundOptions::default(),
+            zoom: ZoomOptions::default(),
         }
     }
 }
@@ -197,7 +201,8 @@ pub struct Person {
     pub quality: f32,
     /// The same per joint (of the bones meeting there).
     pub joint_quality: [f32; NUM_JOINTS],
-    /// The network's input box: 32^3 over [`EngineOptions::locate`]'s box edge.
+    /// The network's input box: 32^3 over [`EngineOptions::locate`]'s box edge, or a
+    /// smaller one for a small person ([`EngineOptions::zoom`]).
     pub grid: Grid,
     /// The volume's grid: the same box at (32 x scale)^3.
     pub volume_grid: Grid,
@@ -275,6 +280,8 @@ pub struct Engine {
     info: ModelInfo,
     pose_scale: f64,
     centers: Vec<Point3<f64>>,
+    /// Each centre's person as the search measured them (None for the caller's boxes).
+    sizes: Vec<Option<HullSize>>,
     pose_out: Vec<f32>,
     lstm_in: Vec<f32>,
     lstm_out: Vec<f32>,
@@ -324,6 +331,7 @@ impl Engine {
                 format!("{}; expected 1..=256", o.threads),
             ));
         }
+        o.zoom.check()?;
         let (net, lstm) = load_models(o)?;
         let info = net.info().clone();
         info.expect_autoencoder(o.scale as u32, INPUT_RES, o.locate.box_edge as f32)?;
@@ -382,6 +390,7 @@ impl Engine {
             net,
             lstm,
             centers: Vec::with_capacity(o.max_people),
+            sizes: Vec::with_capacity(o.max_people),
             pose_out: vec![0.0; NUM_JOINTS * 3],
             lstm_in: vec![0.0; HISTORY * NUM_JOINTS * 3],
             lstm_out: vec![0.0; NUM_JOINTS * 3],
@@ -471,6 +480,7 @@ impl Engine {
             return Ok(&self.people[..0]);
         }
         self.centers.clear();
+        self.sizes.clear();
         let max = self.opts.max_people;
         match frame.subjects {
             Some(list) => {
@@ -486,6 +496,7 @@ impl Engine {
                 }
                 self.front.check_centers("subjects", list)?;
                 self.centers.extend(list.iter());
+                self.sizes.extend(list.iter().map(|_| None));
                 self.previous.clear();
             }
             None => {
@@ -513,6 +524,12 @@ impl Engine {
                 }
                 self.centers
                     .extend(self.previous.iter().take(max).map(|s| s.center));
+                self.sizes.extend(
+                    self.previous
+                        .iter()
+                        .take(max)
+                        .map(|s| Some(HullSize::of_subject(s))),
+                );
             }
         }
         self.clock.lap(Stage::Locate);
@@ -604,9 +621,14 @@ impl Engine {
 
     /// PVH and network for person slot `p` (box centre `self.centers[p]`).
     fn run_person(&mut self, p: usize, mattes: &[MatteView<'_>]) -> Result<()> {
-        let grid = self.front.grid(self.centers[p])?;
         let person = &mut self.people[p];
-        self.front.build_input(&grid, mattes, &mut person.input)?;
+        let (grid, zoom) = self.front.person_input(
+            self.centers[p],
+            self.sizes[p],
+            mattes,
+            &self.opts.zoom,
+            &mut person.input,
+        )?;
         self.clock.lap(Stage::Pvh);
         self.net.run(
             &person.input,
@@ -614,7 +636,7 @@ impl Engine {
         )?;
         for (j, out) in person.joints_raw.iter_mut().enumerate() {
             let q = &self.pose_out[3 * j..3 * j + 3];
-            let local = Point3::new(q[0] as f64, q[1] as f64, q[2] as f64) * self.pose_scale;
+            let local = Point3::new(q[0] as f64, q[1] as f64, q[2] as f64) * self.pose_scale * zoom;
             let w = grid.grid_to_world(&local);
             *out = [w.x as f32, w.y as f32, w.z as f32];
         }
@@ -645,11 +667,14 @@ impl Engine {
         let Some(lstm) = self.lstm.as_mut() else {
             return Ok(());
         };
-        // The LSTM's frame: grid axes, origin at the newest raw pelvis, / pose_scale.
+        // The LSTM's frame: grid axes, origin at the newest raw pelvis, / pose_scale, and
+        // for a small person's box / its factor too, so that the LSTM sees their motion
+        // at an adult's size, as the autoencoder saw their hull.
         let rot = person.grid.rotation();
         let newest = track.history[HISTORY - 1][0];
         let origin = Vector3::new(newest[0] as f64, newest[1] as f64, newest[2] as f64);
-        let inv = 1.0 / self.pose_scale;
+        let unit = self.pose_scale * person.grid.edge() / self.front.box_edge();
+        let inv = 1.0 / unit;
         for (t, pose) in track.history.iter().enumerate() {
             for (j, q) in pose.iter().enumerate() {
                 let w = Vector3::new(q[0] as f64, q[1] as f64, q[2] as f64) - origin;
@@ -664,7 +689,7 @@ impl Engine {
         let mut smoothed = [[0.0f32; 3]; NUM_JOINTS];
         for (j, s) in smoothed.iter_mut().enumerate() {
             let q = &self.lstm_out[3 * j..3 * j + 3];
-            let l = Vector3::new(q[0] as f64, q[1] as f64, q[2] as f64) * self.pose_scale;
+            let l = Vector3::new(q[0] as f64, q[1] as f64, q[2] as f64) * unit;
             let w = rot * l + origin;
             *s = [w.x as f32, w.y as f32, w.z as f32];
         }

@@ -21,6 +21,7 @@ use crate::matte::MatteView;
 use crate::pvh::{Combine, PvhBuilder, PvhOptions};
 use crate::rig::Rig;
 use crate::workers::Workers;
+use crate::zoom::{HullSize, ZoomOptions};
 
 /// A person matches a point (a track's or a given box centre, a true pelvis) when the
 /// box centre lies within this many box edges of it: far enough for any pose inside the
@@ -282,6 +283,41 @@ impl FrontEnd {
     /// the box edge, z along the rig's up.
     pub fn grid(&self, center: Point3<f64>) -> Result<Grid> {
         Grid::for_rig(&self.rig, center, self.box_edge(), self.opts.input_res)
+    }
+
+    /// A person's input box and PVH (into `out`): the box centred at `center`, or for a
+    /// small person a smaller one around the same centre ([`crate::zoom`]), sized by
+    /// `size` when the search measured them, else by the hull in the model's box (built
+    /// first, then again on the smaller box). Returns the box and its factor (its edge
+    /// over the model's, 1 but for a small person). Allocates nothing.
+    pub fn person_input(
+        &self,
+        center: Point3<f64>,
+        size: Option<HullSize>,
+        mattes: &[MatteView<'_>],
+        zoom: &ZoomOptions,
+        out: &mut [f32],
+    ) -> Result<(Grid, f64)> {
+        let grid = self.grid(center)?;
+        let factor = match size {
+            Some(size) => zoom.factor(&size, grid.edge()),
+            None => {
+                self.build_input(&grid, mattes, out)?;
+                match HullSize::of_input(out, grid.res(), grid.voxel_size()) {
+                    Some(size) => zoom.factor(&size, grid.edge()),
+                    None => 1.0,
+                }
+            }
+        };
+        if factor >= 1.0 {
+            if size.is_some() {
+                self.build_input(&grid, mattes, out)?;
+            }
+            return Ok((grid, 1.0));
+        }
+        let small = grid.with_edge(grid.edge() * factor)?;
+        self.build_input(&small, mattes, out)?;
+        Ok((small, factor))
     }
 
     /// Build the input PVH on `grid` (from [`FrontEnd::grid`]) into `out` (`res^3`

@@ -104,6 +104,11 @@ impl Grid {
         Grid::new(self.center, self.edge, res, self.rotation)
     }
 
+    /// The same box, centre and resolution with another edge (metres).
+    pub fn with_edge(&self, edge: f64) -> Result<Grid> {
+        Grid::new(self.center, edge, self.res, self.rotation)
+    }
+
     /// The same grid moved to another centre.
     pub fn with_center(&self, center: Point3<f64>) -> Result<Grid> {
         Grid::new(center, self.edge, self.res, self.rotation)

@@ -46,6 +46,7 @@ pub mod rig;
 pub mod skeleton;
 pub mod track;
 mod workers;
+pub mod zoom;
 
 pub use backend::{BackendKind, BackendOptions, ModelSource, Network};
 pub use camera::{Camera, Distortion, Intrinsics, Ray};
