@@ -127,11 +127,12 @@ impl ZoomOptions {
     /// hull is small, else the cube root of its volume against an adult's, at least
     /// `min_scale` and at least what the hull's height around the box centre needs.
     pub fn factor(&self, size: &HullSize, edge: f64) -> f64 {
-        if !self.enabled || !(edge > 0.0) {
+        if !self.enabled || edge.is_nan() || edge <= 0.0 {
             return 1.0;
         }
         let by_volume = (size.volume / self.adult_volume).cbrt();
-        if !(by_volume < self.below) {
+        // NaN (a NaN volume) keeps the box too.
+        if by_volume.is_nan() || by_volume >= self.below {
             return 1.0;
         }
         let by_extent = (size.reach + EXTENT_MARGIN) / (0.5 * edge);
