@@ -280,8 +280,6 @@ pub struct Engine {
     info: ModelInfo,
     pose_scale: f64,
     centers: Vec<Point3<f64>>,
-    /// Each centre's person as the search measured them (None for the caller's boxes).
-    sizes: Vec<Option<HullSize>>,
     pose_out: Vec<f32>,
     lstm_in: Vec<f32>,
     lstm_out: Vec<f32>,
@@ -390,7 +388,6 @@ impl Engine {
             net,
             lstm,
             centers: Vec::with_capacity(o.max_people),
-            sizes: Vec::with_capacity(o.max_people),
             pose_out: vec![0.0; NUM_JOINTS * 3],
             lstm_in: vec![0.0; HISTORY * NUM_JOINTS * 3],
             lstm_out: vec![0.0; NUM_JOINTS * 3],
@@ -480,7 +477,6 @@ impl Engine {
             return Ok(&self.people[..0]);
         }
         self.centers.clear();
-        self.sizes.clear();
         let max = self.opts.max_people;
         match frame.subjects {
             Some(list) => {
@@ -496,7 +492,6 @@ impl Engine {
                 }
                 self.front.check_centers("subjects", list)?;
                 self.centers.extend(list.iter());
-                self.sizes.extend(list.iter().map(|_| None));
                 self.previous.clear();
             }
             None => {
@@ -524,12 +519,6 @@ impl Engine {
                 }
                 self.centers
                     .extend(self.previous.iter().take(max).map(|s| s.center));
-                self.sizes.extend(
-                    self.previous
-                        .iter()
-                        .take(max)
-                        .map(|s| Some(HullSize::of_subject(s))),
-                );
             }
         }
         self.clock.lap(Stage::Locate);
@@ -621,14 +610,18 @@ impl Engine {
 
     /// PVH and network for person slot `p` (box centre `self.centers[p]`).
     fn run_person(&mut self, p: usize, mattes: &[MatteView<'_>]) -> Result<()> {
+        // The search's people are `previous` in `centers`' order; with the caller's boxes
+        // `previous` is empty, and the box is sized by the hull in it.
+        let size = self.previous.get(p).map(HullSize::of_subject);
         let person = &mut self.people[p];
-        let (grid, zoom) = self.front.person_input(
+        let grid = self.front.person_input(
             self.centers[p],
-            self.sizes[p],
+            size,
             mattes,
             &self.opts.zoom,
             &mut person.input,
         )?;
+        let zoom = grid.edge() / self.front.box_edge();
         self.clock.lap(Stage::Pvh);
         self.net.run(
             &person.input,

@@ -288,8 +288,8 @@ impl FrontEnd {
     /// A person's input box and PVH (into `out`): the box centred at `center`, or for a
     /// small person a smaller one around the same centre ([`crate::zoom`]), sized by
     /// `size` when the search measured them, else by the hull in the model's box (built
-    /// first, then again on the smaller box). Returns the box and its factor (its edge
-    /// over the model's, 1 but for a small person). Allocates nothing.
+    /// first, then again on the smaller box). The box's edge over [`FrontEnd::box_edge`]
+    /// is its factor (1 but for a small person). Allocates nothing.
     pub fn person_input(
         &self,
         center: Point3<f64>,
@@ -297,27 +297,23 @@ impl FrontEnd {
         mattes: &[MatteView<'_>],
         zoom: &ZoomOptions,
         out: &mut [f32],
-    ) -> Result<(Grid, f64)> {
+    ) -> Result<Grid> {
         let grid = self.grid(center)?;
-        let factor = match size {
-            Some(size) => zoom.factor(&size, grid.edge()),
-            None => {
-                self.build_input(&grid, mattes, out)?;
-                match HullSize::of_input(out, grid.res(), grid.voxel_size()) {
-                    Some(size) => zoom.factor(&size, grid.edge()),
-                    None => 1.0,
-                }
-            }
-        };
+        let built = size.is_none();
+        if built {
+            self.build_input(&grid, mattes, out)?;
+        }
+        let size = size.or_else(|| HullSize::of_input(out, grid.res(), grid.voxel_size()));
+        let factor = size.map_or(1.0, |s| zoom.factor(&s, grid.edge()));
         if factor >= 1.0 {
-            if size.is_some() {
+            if !built {
                 self.build_input(&grid, mattes, out)?;
             }
-            return Ok((grid, 1.0));
+            return Ok(grid);
         }
         let small = grid.with_edge(grid.edge() * factor)?;
         self.build_input(&small, mattes, out)?;
-        Ok((small, factor))
+        Ok(small)
     }
 
     /// Build the input PVH on `grid` (from [`FrontEnd::grid`]) into `out` (`res^3`
