@@ -287,6 +287,63 @@ fn an_adult_lying_on_the_floor_is_found() {
     assert_eq!(people[0].grid.edge(), engine.options().locate.box_edge);
 }
 
+/// The data engine boxes a person as the engine does: test-hard's children and large
+/// adults on held-out walks (the box centre without the training jitter), each frame's
+/// mattes through the engine; the engine's box for the person is the sample's, edge and
+/// input alike, so that the networks are trained on the boxes they are shown.
+#[test]
+fn the_data_engine_boxes_small_people_as_the_engine_does() {
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        jitter: 0.0,
+        bodies: Some(pvhpose_synth::subject::Bodies::Hard),
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 13, cfg).unwrap();
+    let samples = dataset::make_range(&gen, 0..16, true).unwrap();
+    let mut engine = Engine::new(gen.rig(), EngineOptions::default()).unwrap();
+    let (mut shrunk, mut kept) = (0, 0);
+    for (k, s) in samples.iter().enumerate() {
+        assert!(s.located, "sample {k}");
+        let mattes = s.mattes.as_ref().unwrap();
+        let v = pvhpose_synth::sample::views_of(gen.rig(), mattes, &s.absent).unwrap();
+        // Independent frames: no track carries over.
+        engine.reset();
+        let people = engine.process(&Frame::new(&v)).unwrap();
+        let pelvis = Point3::from(s.joints_world[0].map(f64::from));
+        let p = people
+            .iter()
+            .min_by(|a, b| {
+                let d = |q: &pvhpose::Person| (q.grid.center() - Point3::from(s.center)).norm();
+                d(a).total_cmp(&d(b))
+            })
+            .unwrap();
+        assert!(
+            (p.grid.center() - Point3::from(s.center)).norm() < 1e-9,
+            "sample {k}: the same centre, {} m apart, {} people",
+            (p.grid.center() - Point3::from(s.center)).norm(),
+            people.len()
+        );
+        assert!(
+            (p.grid.edge() - s.box_edge).abs() < 1e-9,
+            "sample {k}: engine {} m, data engine {} m",
+            p.grid.edge(),
+            s.box_edge
+        );
+        assert_eq!(p.input_view().unwrap().as_slice().unwrap(), &s.input[..]);
+        assert!((p.grid.center() - pelvis).norm() < 0.5, "sample {k}");
+        if s.box_edge < 2.2 {
+            shrunk += 1;
+        } else {
+            kept += 1;
+        }
+    }
+    println!("{shrunk} boxes shrank, {kept} kept the model's edge");
+    assert!(shrunk >= 3 && kept >= 3, "{shrunk} shrank, {kept} kept");
+}
+
 /// Frames with a component that is no person, and frames where the person was missed,
 /// over held-out frames through a hull tolerating `tolerate` views, with `min_support`.
 fn ghosts(samples: &[Sample], rig: &Rig, tolerate: usize, min_support: f64) -> (usize, usize) {

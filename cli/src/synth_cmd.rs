@@ -71,6 +71,10 @@ pub struct SynthArgs {
     /// How the PVH combines views: `product`, or `robust:K`.
     #[arg(long, default_value = "robust:1", value_parser = crate::pvh_cmd::parse_combine)]
     combine: pvhpose::Combine,
+    /// A small person's box shrinks to their size, as the engine's does (on), or every
+    /// box has the full edge (off, as the data of rounds 1-4 was made).
+    #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
+    zoom: bool,
     /// Write only a PNG contact sheet of the first few samples (preview.png in --out).
     #[arg(long)]
     preview: bool,
@@ -99,6 +103,10 @@ pub fn run(a: SynthArgs) -> CliResult {
         sequence: a.sequence.map(|len| SequenceConfig { len, fps: a.fps }),
         bodies: a.motion.bodies,
         scene: a.motion.scene(a.split),
+        zoom: pvhpose::zoom::ZoomOptions {
+            enabled: a.zoom,
+            ..Default::default()
+        },
         ..Default::default()
     };
     let pool = rayon::ThreadPoolBuilder::new()

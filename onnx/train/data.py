@@ -10,7 +10,10 @@ Frames and layouts (as written by `pvhpose synth`):
   `grid_sample` coordinate (align_corners=False) of that point;
 - joints are metres in the box frame (origin at the box centre, z up). The pose target is
   `joints / (edge_m / 2)`, in about [-1, 1]: `POSE_SCALE = edge_m / 2` metres per unit, stored in
-  each exported model's metadata.
+  each exported model's metadata. A small person's box is smaller (`box_edge.npy`, written since
+  the data engine boxes people as the engine does, `pvhpose::zoom`): the input and truth fill
+  that box, and the target is `joints / (edge_m / 2 * box_edge / edge_m)`, the pose the network
+  must give for the engine to scale it back (older shards, without the file: `edge_m`).
 
 Augmentation (training only), the same rotation applied to input, truth and joints:
 - `rot90`: a random multiple of 90 degrees about z. It permutes voxels, so it is exact.
@@ -145,6 +148,14 @@ class SynthSet(Dataset):
         n = self.out_res
         return vol.reshape(n, f, n, f, n, f).mean(axis=(1, 3, 5)) if f > 1 else vol.reshape(n, n, n)
 
+    def zoom(self, shard, i):
+        """Sample `i`'s box edge over the data set's: 1 but for a small person's box."""
+        return float(shard["box_edge"][i]) / self.edge_m if "box_edge" in shard else 1.0
+
+    def zooms(self):
+        """Every sample's box factor, in the data set's order."""
+        return np.array([self.zoom(self.shards[s][0], i) for s, i in self.index], np.float64)
+
     def __getitem__(self, item):
         s, i = self.index[item]
         shard, res_list = self.shards[s]
@@ -164,7 +175,7 @@ class SynthSet(Dataset):
             joints = rotate_z(joints, k * np.pi / 2 + a)
         inp = upsample_tricubic(inp, self.input_scale)
         truth = torch.from_numpy(truth)[None] if truth is not None else torch.zeros(0)
-        pose = torch.from_numpy(joints.reshape(-1) / np.float32(self.pose_scale))
+        pose = torch.from_numpy(joints.reshape(-1) / np.float32(self.pose_scale * self.zoom(shard, i)))
         return torch.from_numpy(np.ascontiguousarray(inp))[None], truth, pose
 
     def provenance(self):

@@ -142,15 +142,17 @@ class Model:
         return out["pose"].reshape(26, 3) * self.pose_scale, out.get("volume")
 
 
-def lstm_smooth(sess, pose_scale, raw, center, seq_len):
-    """Smoothed poses (N, 26, 3), box frame metres, as the SDK computes them per track."""
-    x, _ = L.windows(raw, raw, center, seq_len)
+def lstm_smooth(sess, pose_scale, raw, center, seq_len, zoom=None):
+    """Smoothed poses (N, 26, 3), box frame metres, as the SDK computes them per track (each
+    window in units of `pose_scale` times its newest frame's zoom)."""
+    x, _, zw = L.windows(raw, raw, center, seq_len, zoom)
     n = len(x)
     out = np.empty((n, 78), np.float32)
     for i in range(n):
-        out[i] = sess.run(None, {"poses": (x[i:i + 1] / pose_scale).astype(np.float32)})[0][0]
+        unit = pose_scale * zw[i]
+        out[i] = sess.run(None, {"poses": (x[i:i + 1] / unit).astype(np.float32)})[0][0] * unit
     world = raw[:n] + center[:n, None]
-    return out.reshape(n, 26, 3) * pose_scale + world[:, :1] - center[:n, None]
+    return out.reshape(n, 26, 3) + world[:, :1] - center[:n, None]
 
 
 def evaluate(model, ds, lstm_sess, lstm_scale, limit=None):
@@ -165,6 +167,7 @@ def evaluate(model, ds, lstm_sess, lstm_scale, limit=None):
         shard, res_list = ds.shards[s]
         inp = shard["input"][j].astype(np.float32) / 255
         raw[i], vol = model.run(inp[None, None])
+        raw[i] *= ds.zoom(shard, j)  # a small person's box: the engine scales the pose back
         truth[i] = np.asarray(shard["joints"][j], np.float64)
         if model.has_volume:
             ds.out_res = res
@@ -185,7 +188,7 @@ def evaluate(model, ds, lstm_sess, lstm_scale, limit=None):
     seq = ds.manifests[0].get("sequence")
     if lstm_sess is not None and seq:
         n_seq = n // seq["len"] * seq["len"]
-        sm = lstm_smooth(lstm_sess, lstm_scale, raw[:n_seq], centers[:n_seq], seq["len"])
+        sm = lstm_smooth(lstm_sess, lstm_scale, raw[:n_seq], centers[:n_seq], seq["len"], ds.zooms()[:n_seq])
         e2 = np.linalg.norm(sm - truth[:n_seq], axis=-1).mean(axis=1) * 1000
         row["mpjpe_lstm_mm"] = float(e2.mean())
         row["mpjpe_raw_same_frames_mm"] = float(err[:n_seq].mean())

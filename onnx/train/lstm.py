@@ -61,20 +61,26 @@ def sequences(manifest):
     return seq["len"]
 
 
-def windows(raw, truth, center, seq_len):
+def windows(raw, truth, center, seq_len, zoom=None):
     """Windows over runs of `seq_len` frames. raw/truth: (N, 26, 3) box-frame metres; center:
-    (N, 3). Returns inputs (M, 5, 78) and targets (M, 78) in the LSTM frame (unscaled metres)."""
+    (N, 3); zoom: (N,) each frame's box edge over the model's (None: all 1). Returns inputs
+    (M, 5, 78) and targets (M, 78) in the LSTM frame (unscaled metres) and each window's zoom
+    (M,): its newest frame's, by which the SDK divides the window beside `pose_scale_m` (a small
+    person's motion seen at an adult's size, as the autoencoder saw their hull)."""
     n = len(raw) // seq_len * seq_len
     world = raw[:n] + center[:n, None]
     true_w = truth[:n] + center[:n, None]
-    xs, ys = [], []
+    zoom = np.ones(n) if zoom is None else np.asarray(zoom, np.float64)[:n]
+    xs, ys, zs = [], [], []
     for s in range(0, n, seq_len):
         for t in range(seq_len):
             idx = [max(s, s + t - k) for k in range(LOOKBACK - 1, -1, -1)]
             origin = world[s + t, 0]
             xs.append(world[idx] - origin)
             ys.append(true_w[s + t] - origin)
-    return np.stack(xs).reshape(-1, LOOKBACK, POSE_DIM), np.stack(ys).reshape(-1, POSE_DIM)
+            zs.append(zoom[s + t])
+    return (np.stack(xs).reshape(-1, LOOKBACK, POSE_DIM), np.stack(ys).reshape(-1, POSE_DIM),
+            np.array(zs, np.float64))
 
 
 def cmd_predict(a):
@@ -90,12 +96,14 @@ def cmd_predict(a):
     if len(seq_len) != 1:
         raise SystemExit(f"data sets with different sequence lengths {seq_len}")
     raws, truths, centers, clips = [], [], [], []
+    zoom = ds.zooms()
     with torch.no_grad():
         for s in range(0, len(ds), 64):
             items = [ds[i] for i in range(s, min(s + 64, len(ds)))]
             x = torch.stack([it[0] for it in items])
-            raws.append(net.encode(x).numpy().reshape(-1, 26, 3) * ds.pose_scale)
-            truths.append(np.stack([it[2].numpy() for it in items]).reshape(-1, 26, 3) * ds.pose_scale)
+            unit = ds.pose_scale * zoom[s:s + len(items), None, None]
+            raws.append(net.encode(x).numpy().reshape(-1, 26, 3) * unit)
+            truths.append(np.stack([it[2].numpy() for it in items]).reshape(-1, 26, 3) * unit)
     for sh, _ in ds.shards:
         centers.append(np.asarray(sh["center"], np.float64))
         clips.append(np.asarray(sh["clip"]))
@@ -105,18 +113,23 @@ def cmd_predict(a):
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     np.savez(a.out, raw=raw.astype(np.float32), truth=truth.astype(np.float32), center=center,
              clip=np.concatenate(clips)[: len(raw)], seq_len=seq_len.pop(), pose_scale=ds.pose_scale,
+             zoom=zoom[: len(raw)],
              source=a.ckpt)
     print(f"{a.out}: {len(raw)} frames, raw MPJPE {err:.1f} mm")
 
 
 def load_windows(paths):
+    """Windows of prediction files, each divided by `pose_scale` times its zoom (older files,
+    without one: 1); the scale returned is the plain `pose_scale`, for reporting in mm (a small
+    person's error, in their zoomed units, is then counted a little small)."""
     xs, ys, scale = [], [], None
     for p in paths:
         z = np.load(p)
-        x, y = windows(z["raw"], z["truth"], z["center"], int(z["seq_len"]))
+        x, y, zw = windows(z["raw"], z["truth"], z["center"], int(z["seq_len"]),
+                           z["zoom"] if "zoom" in z.files else None)
         scale = float(z["pose_scale"])
-        xs.append(x)
-        ys.append(y)
+        xs.append(x / zw[:, None, None])
+        ys.append(y / zw[:, None])
     return (torch.from_numpy(np.concatenate(xs) / scale).float(),
             torch.from_numpy(np.concatenate(ys) / scale).float(), scale)
 

@@ -21,6 +21,7 @@ try:
     import torch.nn.functional as F
     import data
     import export
+    import evaluate
     import lstm
     import train
 except ImportError:
@@ -99,6 +100,43 @@ class TrainTest(unittest.TestCase):
         train.main(common + list(extra))
         with open(os.path.join(out, "log.csv")) as f:
             return [float(r.split(",")[3]) for r in f.read().splitlines()[1:]]
+
+    def test_a_small_persons_box_scales_the_pose_target_and_the_lstm_unit(self):
+        d = os.path.join(self.tmp.name, "zoomed")
+        fake(d, "train", 6, 7)
+        edges = np.array([2.2, 1.21, 1.76, 2.2, 1.5, 1.21], np.float32)
+        np.save(os.path.join(d, "shard-00000", "box_edge.npy"), edges)
+        ds = data.SynthSet([d])
+        np.testing.assert_allclose(ds.zooms(), edges / 2.2, rtol=1e-6)
+        for i in range(6):
+            # The target is what the network must say for the engine's pose_scale * zoom.
+            joints = np.array(ds.shards[0][0]["joints"][i])
+            np.testing.assert_allclose(ds[i][2].numpy().reshape(26, 3) * 1.1 * edges[i] / 2.2, joints,
+                                       rtol=1e-5, atol=1e-6)
+        # Older shards, without box_edge.npy: the full box.
+        os.remove(os.path.join(d, "shard-00000", "box_edge.npy"))
+        np.testing.assert_array_equal(data.SynthSet([d]).zooms(), np.ones(6))
+        # The LSTM's windows are in units of pose_scale times the newest frame's zoom.
+        rng = np.random.default_rng(3)
+        raw = rng.normal(0, 0.3, (6, 26, 3)).astype(np.float32)
+        center = rng.normal(0, 1, (6, 3))
+        zoom = edges / 2.2
+        npz = os.path.join(self.tmp.name, "zoomed.npz")
+        np.savez(npz, raw=raw, truth=raw, center=center, seq_len=3, pose_scale=1.1, zoom=zoom)
+        x, y, _ = lstm.load_windows([npz])
+        x0, _, zw = lstm.windows(raw, raw, center, 3)
+        np.testing.assert_array_equal(zw, np.ones(6))
+        np.testing.assert_allclose(x.numpy() * 1.1 * zoom[:, None, None], x0, rtol=1e-5, atol=1e-6)
+
+        class Shift:  # an LSTM that moves the newest pose by 0.1 of its unit along x
+            def run(self, _, feeds):
+                p = feeds["poses"][:, -1].copy()
+                p[:, 0::3] += 0.1
+                return [p]
+
+        sm = evaluate.lstm_smooth(Shift(), 1.1, raw, center, 3, zoom)
+        np.testing.assert_allclose(sm[..., 0] - raw[..., 0], np.broadcast_to(0.11 * zoom[:, None], (6, 26)),
+                                   atol=1e-5)
 
     def test_rotation_keeps_joints_on_the_body(self):
         ds = data.SynthSet([self.train_dir], out_res=64, limit=8)
@@ -344,7 +382,8 @@ class TrainTest(unittest.TestCase):
         lstm.main(["predict", "--ckpt", os.path.join(full, "last.pt"), "--data", self.seq_dir, "--out", preds])
         z = np.load(preds)
         self.assertEqual((z["raw"].shape, int(z["seq_len"])), ((16, 26, 3), 8))
-        x, y = lstm.windows(z["raw"], z["truth"], z["center"], 8)
+        self.assertEqual(z["zoom"].shape, (16,))  # each frame's box factor, from box_edge.npy
+        x, y, _ = lstm.windows(z["raw"], z["truth"], z["center"], 8)
         np.testing.assert_array_equal(x[0, 0], x[0, 4])  # a track's start repeats its first pose
         shift = np.tile(z["raw"][8, 0] + z["center"][8] - z["raw"][9, 0] - z["center"][9], 26)
         np.testing.assert_allclose(x[9, :4], x[8, 1:] + shift, atol=1e-6)  # one frame on, re-centred

@@ -2,8 +2,9 @@
 //! and turned at random in the capture volume, filmed by every camera of the rig
 //! (anti-aliased silhouettes with segmentation faults), then processed exactly as the
 //! SDK will at inference: the person is found in a coarse PVH of the whole volume, a
-//! subject-centred box is taken around it (with jitter), and the 32^3 input PVH is
-//! built from the faulty mattes. The truth is the body's own occupancy on the same box
+//! subject-centred box is taken around it (with jitter; a small person's shrunk to
+//! their size, [`pvhpose::zoom`]), and the 32^3 input PVH is built from the faulty
+//! mattes. The truth is the body's own occupancy on the same box
 //! at 64^3 (and 128^3), and the joints in the box's frame. The native PVH, when asked
 //! for, is the hull of the same scene filmed again at the cameras' full resolution with
 //! the same faults ([`crate::faults::FaultLog`]), as the paper's reference volume is.
@@ -13,6 +14,7 @@ use pvhpose::front::{FrontEnd, FrontOptions};
 use pvhpose::locate::LocateOptions;
 use pvhpose::pvh::Combine;
 use pvhpose::skeleton::{Joint, Pose, NUM_JOINTS};
+use pvhpose::zoom::{HullSize, ZoomOptions};
 use pvhpose::{MatteView, Rig};
 use rand::RngExt;
 
@@ -133,6 +135,10 @@ pub struct SampleConfig {
     pub bodies: Option<Bodies>,
     /// Props, absent cameras, augmented poses; none by default.
     pub scene: Scene,
+    /// A small person's box shrinks to their size, as the engine's does
+    /// ([`pvhpose::EngineOptions::zoom`]; on by default), so that the networks learn
+    /// children at the scale the engine shows them.
+    pub zoom: ZoomOptions,
 }
 
 /// Samples in runs of `len` consecutive frames at `fps`: sample `i` is frame `i % len`
@@ -191,6 +197,7 @@ impl SampleConfig {
             }
             finite_pos("sequence.fps", q.fps, 0.0, 1000.0)?;
         }
+        self.zoom.check()?;
         if self.native_res.iter().any(|r| ![64, 128].contains(r)) {
             return Err(Error::arg(
                 "native_res",
@@ -229,6 +236,7 @@ impl Default for SampleConfig {
             sequence: None,
             bodies: None,
             scene: Scene::default(),
+            zoom: ZoomOptions::default(),
         }
     }
 }
@@ -248,6 +256,10 @@ pub struct Sample {
     pub joints_world: Pose,
     /// Box centre in the world.
     pub center: [f64; 3],
+    /// Box edge, metres: [`SampleConfig::edge`], or less for a small person
+    /// ([`SampleConfig::zoom`]). The engine's pose is the network's times
+    /// `pose_scale * box_edge / edge`.
+    pub box_edge: f64,
     /// Index of the clip in the library.
     pub clip: u32,
     /// Frame of the clip.
@@ -679,17 +691,20 @@ impl Generator {
         let nearest = self
             .front
             .matching(found.iter().map(|s| s.center), &pelvis)
-            .map(|i| found[i].center);
-        let (mut c, located) = match nearest {
-            Some(center) => (center, true),
-            None => (body.bounds().center(), false),
+            .map(|i| &found[i]);
+        // Sized as the engine sizes a found person: by their own part of the hull; one not
+        // found, by all the hull in the box.
+        let (mut c, size, located) = match nearest {
+            Some(s) => (s.center, Some(HullSize::of_subject(s)), true),
+            None => (body.bounds().center(), None, false),
         };
         for ax in 0..3 {
             c[ax] += rng.random_range(-1.0..=1.0) * self.config.jitter;
         }
-        let grid = self.front.grid(c)?;
-        let mut input = vec![0.0; grid.len()];
-        self.front.build_input(&grid, &views, &mut input)?;
+        let mut input = vec![0.0; self.front.grid(c)?.len()];
+        let grid = self
+            .front
+            .person_input(c, size, &views, &self.config.zoom, &mut input)?;
         // A volume per resolution on the sample's box.
         let volumes = |res: &[usize], fill: &dyn Fn(&pvhpose::Grid, &mut [f32]) -> Result<()>| {
             res.iter()
@@ -748,6 +763,7 @@ impl Generator {
             joints,
             joints_world: world,
             center: [c.x, c.y, c.z],
+            box_edge: grid.edge(),
             clip: ci,
             frame: fi,
             subject: subject.id,

@@ -16,6 +16,7 @@
 //! | `joints.npy` | float32 (S, 26, 3) | joints in the box frame, metres (origin at the box centre, z up) |
 //! | `joints_world.npy` | float32 (S, 26, 3) | joints in the world, metres |
 //! | `center.npy` | float64 (S, 3) | box centre in the world, metres |
+//! | `box_edge.npy` | float32 (S,) | box edge, metres: the manifest's `edge_m`, or less where a small person's box shrank to their size (the pose target is `joints / (edge_m / 2 * box_edge / edge_m)`) |
 //! | `clip.npy`, `frame.npy`, `subject.npy` | int32 (S,) | which clip (index into the manifest's `clips`), frame, subject |
 //! | `yaw.npy` | float32 (S,) | rotation about the vertical applied to the motion, radians |
 //! | `located.npy` | uint8 (S,) | 1 if the SDK's subject finder found the person |
@@ -187,6 +188,11 @@ fn write_contents(
         dir,
         "center.npy",
         &Array2::from_shape_fn((s, 3), |(i, a)| samples[i].center[a]),
+    )?;
+    write(
+        dir,
+        "box_edge.npy",
+        &Array1::from_iter(samples.iter().map(|x| x.box_edge as f32)),
     )?;
     write(
         dir,

@@ -501,3 +501,89 @@ fn the_native_pvh_films_the_scene_again_at_full_resolution() {
     assert!(iou_qf > 0.85, "{iou_qf}");
     assert!(solid_f > solid_q, "{solid_f} vs {solid_q}");
 }
+
+/// A small person's box shrinks as the engine's does ([`SampleConfig::zoom`]): on
+/// test-hard's bodies with zoom on and off (the same seed, so the same scene, mattes and
+/// centre), children get smaller boxes and large adults keep the full edge; the joints
+/// stay metres in the box frame; the input is the hull of the kept mattes on a box of
+/// `box_edge` about the centre, rebuilt here from its parts, and holds about
+/// `(2.2 / box_edge)^3` times the voxels of the full box's.
+#[test]
+fn small_peoples_boxes_shrink_as_the_engines_do() {
+    let rig = rigs::preset("ring8").unwrap();
+    let sources = Sources {
+        roots: vec![data("mocap"), data("mocap-extra")],
+        rules: Default::default(),
+    };
+    let clips = load_sources(&sources, Split::TestHard).unwrap().clips;
+    let make = |enabled: bool| {
+        let cfg = SampleConfig {
+            truth_res: vec![32],
+            zoom: pvhpose::zoom::ZoomOptions {
+                enabled,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let gen = Generator::new(&rig, clips.clone(), Split::TestHard, 7, cfg).unwrap();
+        let samples = dataset::make_range(&gen, 0..40, true).unwrap();
+        (gen.rig().clone(), samples)
+    };
+    let ((filmed, on), (_, off)) = (make(true), make(false));
+    let pvh = pvhpose::PvhBuilder::new(
+        &filmed,
+        pvhpose::PvhOptions {
+            combine: pvhpose::Combine::Robust { tolerate: 1 },
+            min_views: 2,
+            threads: 1,
+        },
+    )
+    .unwrap();
+    let occupied = |v: &[f32]| v.iter().filter(|x| **x >= 0.5).count() as f64;
+    let (mut children, mut shrunk) = (0, 0);
+    for (k, (z, f)) in on.iter().zip(&off).enumerate() {
+        assert_eq!(z.mattes, f.mattes, "sample {k}: the same scene");
+        assert_eq!(z.center, f.center, "sample {k}: the same centre");
+        for (a, b) in z.joints.iter().flatten().zip(f.joints.iter().flatten()) {
+            assert!(
+                (a - b).abs() < 1e-5,
+                "sample {k}: joints in metres either way"
+            );
+        }
+        assert_eq!(f.box_edge, 2.2, "sample {k}: zoom off keeps the edge");
+        let child = z.subject - HARD_BASE < HARD_CHILDREN;
+        if !child {
+            assert_eq!(z.box_edge, 2.2, "sample {k}: a large adult keeps the edge");
+            assert_eq!(z.input, f.input);
+            continue;
+        }
+        children += 1;
+        assert!(
+            (0.55 * 2.2 - 1e-9..=2.2).contains(&z.box_edge),
+            "sample {k}: {}",
+            z.box_edge
+        );
+        if z.box_edge == 2.2 {
+            continue;
+        }
+        shrunk += 1;
+        let c = nalgebra::Point3::from(z.center);
+        let grid = pvhpose::Grid::for_rig(&filmed, c, z.box_edge, 32).unwrap();
+        let mattes = z.mattes.as_ref().unwrap();
+        let views = pvhpose_synth::sample::views_of(&filmed, mattes, &z.left_out).unwrap();
+        let mut want = vec![0.0; grid.len()];
+        pvh.build_into(&grid, &views, &mut want).unwrap();
+        assert_eq!(z.input, want, "sample {k}: the hull on the smaller box");
+        let ratio = occupied(&z.input) / occupied(&f.input);
+        let expect = (2.2 / z.box_edge).powi(3);
+        assert!(
+            (ratio / expect - 1.0).abs() < 0.3,
+            "sample {k}: {ratio:.2} times the voxels, expected about {expect:.2}"
+        );
+    }
+    println!("{shrunk} of {children} children's boxes shrank");
+    assert!(
+        children >= 8 && shrunk * 4 >= children * 3,
+        "{shrunk} of {children}"
+    );
+}

@@ -132,8 +132,8 @@ fn same_seed_same_bytes_other_seed_other_bytes() {
     let (ta, tb, tc) = (read_tree(&a), read_tree(&b), read_tree(&c));
     assert_eq!(
         ta.len(),
-        1 + 3 * 13,
-        "manifest + 13 arrays per shard: {:?}",
+        1 + 3 * 14,
+        "manifest + 14 arrays per shard: {:?}",
         ta.iter().map(|x| &x.0).collect::<Vec<_>>()
     );
     assert!(ta == tb, "same seed must give byte-identical output");
