@@ -97,10 +97,11 @@ class SynthSet(Dataset):
     """
 
     def __init__(self, roots, out_res=None, input_scale=1, rot90=False, small_angle_deg=0.0,
-                 seed=0, limit=None, target="truth"):
+                 seed=0, limit=None, target="truth", size_cue=False):
         if target not in ("truth", "native"):
             raise ValueError(f"target {target!r}: expected 'truth' or 'native'")
         self.out_res, self.input_scale, self.target = out_res, input_scale, target
+        self.size_cue = size_cue
         self.rot90, self.small_angle = rot90, np.radians(small_angle_deg)
         self.seed, self.epoch = seed, 0
         self.manifests, self.shards, self.index = [], [], []
@@ -175,8 +176,12 @@ class SynthSet(Dataset):
             joints = rotate_z(joints, k * np.pi / 2 + a)
         inp = upsample_tricubic(inp, self.input_scale)
         truth = torch.from_numpy(truth)[None] if truth is not None else torch.zeros(0)
-        pose = torch.from_numpy(joints.reshape(-1) / np.float32(self.pose_scale * self.zoom(shard, i)))
-        return torch.from_numpy(np.ascontiguousarray(inp))[None], truth, pose
+        zoom = self.zoom(shard, i)
+        pose = torch.from_numpy(joints.reshape(-1) / np.float32(self.pose_scale * zoom))
+        inp = torch.from_numpy(np.ascontiguousarray(inp))[None]
+        if self.size_cue:  # the trial's second channel (model.RtAE's size_cue)
+            inp = torch.cat([inp, torch.full_like(inp, float(np.log(zoom)))])
+        return inp, truth, pose
 
     def provenance(self):
         """What the model was trained on, for the export metadata."""

@@ -116,9 +116,20 @@ def rot180_z(x, rev, zero):
 
 
 class RtAE(nn.Module):
-    def __init__(self, scale, bn=True, enc_res=0, tta=False, c32=None, head="fc"):
+    def __init__(self, scale, bn=True, enc_res=0, tta=False, c32=None, head="fc", size_cue=False):
         super().__init__()
         self.scale = scale
+        # A trial, not exported: the input's second channel holds log(box factor) everywhere
+        # (`data.SynthSet(size_cue=True)`), which shifts the fc head's hidden layer and its
+        # pose, so that a child boxed to an adult's size need not be read with an adult's
+        # proportions (nor an adult with a child's). Both shifts start at zero. Under --tta the
+        # pose shift acts upwards only: the turned pass's x and y come back negated and cancel.
+        self.size_cue = size_cue
+        if size_cue:
+            if head != "fc":
+                raise ValueError("size_cue is for the fc head")
+            self.cue_hidden = nn.Parameter(torch.zeros(512))
+            self.cue_pose = nn.Parameter(torch.zeros(POSE_DIM))
         self.head_kind = head
         self.enc_res = enc_res
         self.c32 = c32 = c32 or RT_C32[scale]
@@ -168,16 +179,22 @@ class RtAE(nn.Module):
 
     def features(self, x):
         e = self.encoder
+        cue = None
+        if self.size_cue:
+            cue, x = x[:, 1, 0, 0, 0:1], x[:, :1]
         x = e["c16b"](e["c16a"](e["c32"](x)))
         skip16 = x
         x = e["c8b"](e["c8a"](x))
         skip8 = x
         x = self.res4(e["c4b"](e["c4a"](self.res8(x))))
-        return self.pose_of(x, skip8), skip8, skip16
+        return self.pose_of(x, skip8, cue), skip8, skip16
 
-    def pose_of(self, x4, skip8):
+    def pose_of(self, x4, skip8, cue=None):
         if self.head_kind == "fc":
-            return self.pose(x4)
+            if cue is None:
+                return self.pose(x4)
+            h = F.relu(self.pose[1](self.pose[0](x4)) + cue * self.cue_hidden)
+            return self.pose[3](h) + cue * self.cue_pose
         h = self.heat
         return soft_argmax(h["out"]((h["up"](x4) + h["skip"](skip8)) * 0.5), self.heat_coords)
 
@@ -273,9 +290,11 @@ class PaperAE(nn.Module):
         return pose, torch.sigmoid(y)
 
 
-def build(profile, scale, bn=True, enc_res=0, c32=None, tta=False, head="fc"):
+def build(profile, scale, bn=True, enc_res=0, c32=None, tta=False, head="fc", size_cue=False):
     if profile == "rt":
-        return RtAE(scale, bn, enc_res, tta, c32=c32, head=head)
+        return RtAE(scale, bn, enc_res, tta, c32=c32, head=head, size_cue=size_cue)
+    if size_cue:
+        raise ValueError("size_cue is for the rt profile")
     if head != "fc":
         raise ValueError("--head is for the rt profile")
     if profile == "paper":
@@ -289,7 +308,7 @@ def from_args(a):
     if a.get("tta") and a["profile"] != "rt":
         raise ValueError("--tta is for the rt profile")
     return build(a["profile"], a["scale"], a["norm"] == "bn", a.get("enc_res", 0), a.get("c32"), bool(a.get("tta")),
-                 a.get("head") or "fc")
+                 a.get("head") or "fc", bool(a.get("size_cue")))
 
 
 def input_scale(profile, scale):

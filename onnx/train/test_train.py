@@ -213,6 +213,37 @@ class TrainTest(unittest.TestCase):
         self.assertGreater(float(rows[0]["mirror"]), 0.0)
         self.assertTrue(0.0 <= float(rows[-1]["val_swapped"]) <= 1.0)
 
+    def test_the_size_cue_starts_as_the_plain_model_and_reads_the_box_factor(self):
+        import model as M
+        d = os.path.join(self.tmp.name, "cued")
+        fake(d, "train", 4, 8)
+        edges = np.array([2.2, 1.21, 1.76, 2.2], np.float32)
+        np.save(os.path.join(d, "shard-00000", "box_edge.npy"), edges)
+        plain, cued = data.SynthSet([d]), data.SynthSet([d], size_cue=True)
+        for i in range(4):
+            x0, x1 = plain[i][0], cued[i][0]
+            self.assertEqual(tuple(x1.shape), (2, 32, 32, 32))
+            torch.testing.assert_close(x1[:1], x0)
+            torch.testing.assert_close(x1[1], torch.full_like(x0[0], float(np.log(edges[i] / 2.2))))
+            torch.testing.assert_close(cued[i][2], plain[i][2])
+        # Its shifts start at zero: the plain model's function, whatever the cue.
+        torch.manual_seed(2)
+        base, net = M.build("rt", 1, tta=True), M.build("rt", 1, tta=True, size_cue=True)
+        net.load_state_dict({**net.state_dict(), **base.state_dict()})
+        base.eval(), net.eval()
+        x = torch.stack([cued[i][0] for i in range(4)])
+        with torch.no_grad():
+            (q0, v0), (q1, v1) = base(x[:, :1]), net(x)
+            torch.testing.assert_close(q1, q0, rtol=0, atol=1e-6)
+            torch.testing.assert_close(v1, v0, rtol=0, atol=1e-6)
+            # A moved shift moves the pose by the cue times it, not at all for the full box;
+            # up only, as the 180-degree pass turns its x and y back and the mean cancels them
+            # (a fixed sideways shift in the box is no property of a body).
+            net.cue_pose.fill_(1.0)
+            q2 = net.encode(x)
+        want = np.log(edges / 2.2)[:, None] * np.tile([0.0, 0.0, 1.0], 26)
+        np.testing.assert_allclose((q2 - q0).numpy(), want, rtol=1e-5, atol=1e-6)
+
     def test_residual_blocks_start_as_identity(self):
         import model as M
         torch.manual_seed(1)

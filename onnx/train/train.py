@@ -104,6 +104,8 @@ def parse(argv=None):
                     "the pose, beside MSE(pose), in either stage (0: off)")
     ap.add_argument("--mirror-margin", type=float, default=0.25, help="the hinge's margin, a fraction of the "
                     "distance between a truth and its side-swapped copy")
+    ap.add_argument("--size-cue", action="store_true", help="rt, fc head, a trial (not exported): the box "
+                    "factor's log as a second input channel, shifting the pose head (model.RtAE)")
     ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
     ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
     ap.add_argument("--val-samples", type=int, default=256)
@@ -231,8 +233,9 @@ def main(argv=None):
     out_res = None if a.stage == "encoder" else 32 * a.scale
     n_in = M.input_scale(a.profile, a.scale)
     target = getattr(a, "target", "truth")
-    train = data.SynthSet(a.data, out_res, n_in, bool(a.rot90), a.small_angle_deg, a.seed, a.limit, target)
-    val = data.SynthSet(a.val, out_res, n_in, limit=a.val_samples, target=target)
+    cue = bool(getattr(a, "size_cue", False))
+    train = data.SynthSet(a.data, out_res, n_in, bool(a.rot90), a.small_angle_deg, a.seed, a.limit, target, cue)
+    val = data.SynthSet(a.val, out_res, n_in, limit=a.val_samples, target=target, size_cue=cue)
     if len(train) < a.batch or len(val) < a.batch:
         raise SystemExit(f"need at least --batch {a.batch} training and validation samples")
     net = M.from_args(vars(a))
