@@ -27,16 +27,22 @@ def load(path):
     return np.array(truth), np.array(pred)
 
 
+def bias(truth, pred):
+    """(frames, 26, 3) metres each -> MPJPE, the pelvis's mean error (x, y, z) and the pose bias, mm."""
+    rel = ((pred - pred[:, :1]) - (truth - truth[:, :1])).mean(0)
+    return (np.linalg.norm(truth - pred, axis=2).mean() * 1000, (pred[:, 0] - truth[:, 0]).mean(0) * 1000,
+            np.linalg.norm(rel, axis=1).mean() * 1000)
+
+
 def main(paths):
     for path in paths:
         t, p = load(path)
         bones = lambda x: [np.linalg.norm(x[:, a] - x[:, b], axis=1).mean() for a, b in BONES]
-        rel = ((p - p[:, :1]) - (t - t[:, :1])).mean(0)
-        print(f"{path}: {len(t)} frames, MPJPE {np.linalg.norm(t - p, axis=2).mean() * 1000:.1f} mm")
+        mpjpe, pelvis, pose = bias(t, p)
+        print(f"{path}: {len(t)} frames, MPJPE {mpjpe:.1f} mm")
         print("  bones, truth m:", " ".join(f"{x:.3f}" for x in bones(t)))
         print("  bones, pred m: ", " ".join(f"{x:.3f}" for x in bones(p)))
-        print(f"  pelvis error mm {np.round((p[:, 0] - t[:, 0]).mean(0) * 1000, 1)}, "
-              f"pose bias {np.linalg.norm(rel, axis=1).mean() * 1000:.1f} mm")
+        print(f"  pelvis error mm {np.round(pelvis, 1)}, pose bias {pose:.1f} mm")
 
 
 if __name__ == "__main__":

@@ -166,6 +166,9 @@ def main(argv=None):
         profile, scale, stage = ck["args"]["profile"], ck["args"]["scale"], ck["args"]["stage"]
         edge_m, training = ck["edge_m"], ck["training_data"]
         target = ck["args"].get("target", "truth")
+        if getattr(net, "size_cue", False):
+            ap.error(f"{a.ckpt}: a --size-cue trial; its second input channel has no place in the "
+                     "shipped graph nor in the engine")
     elif a.untrained:
         torch.manual_seed(0)
         if a.no_weights:  # uninitialised memory, no init cost: the paper's x2 FC has 1 G weights

@@ -91,7 +91,8 @@ def cmd_predict(a):
     net.load_state_dict(ck["model"])
     net.eval()
     torch.set_num_threads(a.threads)
-    ds = data.SynthSet(a.data, input_scale=M.input_scale(args["profile"], args["scale"]))
+    ds = data.SynthSet(a.data, input_scale=M.input_scale(args["profile"], args["scale"]),
+                       size_cue=bool(args.get("size_cue")))
     seq_len = {sequences(m) for m in ds.manifests}
     if len(seq_len) != 1:
         raise SystemExit(f"data sets with different sequence lengths {seq_len}")

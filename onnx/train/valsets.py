@@ -10,23 +10,23 @@ import numpy as np
 import torch
 
 import data
+import eval_bias
 import model as M
 
 
 def score(net, root, size_cue):
+    """MPJPE, the pelvis's height error and the pose bias (mm) of `net` on the data set `root`."""
     ds = data.SynthSet([root], 32, size_cue=size_cue)
-    errs, dz, rel = [], [], []
+    truth, pred = [], []
     with torch.no_grad():
         for i in range(len(ds)):
             x, _, p = ds[i]
             s, j = ds.index[i]
             unit = ds.pose_scale * ds.zoom(ds.shards[s][0], j)
-            q = net.encode(x[None])[0].numpy().reshape(26, 3) * unit
-            t = p.numpy().reshape(26, 3) * unit
-            errs.append(np.linalg.norm(q - t, axis=1).mean() * 1000)
-            dz.append((q[0, 2] - t[0, 2]) * 1000)
-            rel.append((q - q[:1]) - (t - t[:1]))
-    return np.mean(errs), np.mean(dz), np.linalg.norm(np.mean(rel, 0), axis=1).mean() * 1000
+            pred.append(net.encode(x[None])[0].numpy().reshape(26, 3) * unit)
+            truth.append(p.numpy().reshape(26, 3) * unit)
+    mpjpe, pelvis, pose = eval_bias.bias(np.array(truth), np.array(pred))
+    return mpjpe, pelvis[2], pose
 
 
 def main(argv=None):
