@@ -258,6 +258,34 @@ fn metadata_disagrees_with_graph() {
 }
 
 #[test]
+fn size_cue_metadata_must_fit_the_graph() {
+    // tests/data/models/size-cue-toy.onnx declares the cue and reads (1, 2, 32, 32, 32).
+    let toy = std::fs::read(data("models/size-cue-toy.onnx")).unwrap();
+    let info = ModelInfo::from_bytes(&toy, "toy").unwrap();
+    assert!(info.size_cue());
+    assert_eq!(info.input().shape(), &[1, 2, 32, 32, 32]);
+    assert!(!ModelInfo::from_bytes(x1(), "x1").unwrap().size_cue());
+    // A cue this library does not know.
+    let bad = patch_prop(&toy, "pvhpose.size_cue", "ln_box_factor", "ln_box_height");
+    let p = invalid_model(load_err(&bad, "toy cue"), "toy cue");
+    assert_contains(&p, &["`ln_box_height`", "expected `ln_box_factor`"]);
+    // Without the key the metadata implies one channel, where the graph reads two.
+    let key = b"pvhpose.size_cue";
+    let at = find(&toy, key).expect("the toy declares its cue");
+    let mut bad = toy.clone();
+    bad[at + key.len() - 1] = b'x';
+    let p = invalid_model(load_err(&bad, "toy no cue"), "toy no cue");
+    assert_contains(
+        &p,
+        &[
+            "graph input `pvh`",
+            "[1, 2, 32, 32, 32]",
+            "metadata implies f32 [1, 1, 32, 32, 32]",
+        ],
+    );
+}
+
+#[test]
 fn bad_numbers_in_metadata() {
     let bad = patch_prop(x1(), "pvhpose.pose_scale_m", "1.1", "-.1");
     let p = invalid_model(load_err(&bad, "x1 -.1"), "x1 -.1");

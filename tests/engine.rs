@@ -580,3 +580,82 @@ fn native_and_tract_engines_agree_frame_by_frame() {
         assert!(dv <= 1e-4, "volumes differ by {dv}");
     }
 }
+
+#[test]
+fn the_size_cue_reaches_the_network_on_every_backend() {
+    // tests/data/models/size-cue-toy.onnx (make_size_cue_toy.py) returns the cue channel's
+    // value as every pose coordinate and the PVH channel as its volume. A ball a child's size
+    // gets a box shrunk by the zoom, a large one the model's box: the network must read
+    // ln(box edge / 2.2 m) for each, and the PVH beside it unchanged.
+    use pvhpose::engine::Models;
+    use pvhpose_tests::{ring, sphere_matte};
+    let rig = ring(8, 4.0, 2.2, 480, 270, true);
+    // far enough apart that neither ball reaches into the other's 2.2 m box
+    let centers = [Point3::new(0.9, -0.8, 0.6), Point3::new(-0.9, 0.9, 1.0)];
+    let radii = [0.16, 0.45];
+    let mattes: Vec<pvhpose::Matte> = rig
+        .cameras()
+        .iter()
+        .map(|c| {
+            let mut m = sphere_matte(c, &centers[0], radii[0]);
+            let other = sphere_matte(c, &centers[1], radii[1]);
+            for (a, b) in m.data_mut().iter_mut().zip(other.data()) {
+                *a = a.max(*b);
+            }
+            m
+        })
+        .collect();
+    let views: Vec<MatteView<'_>> = mattes.iter().map(|m| m.view()).collect();
+    let mut kinds = vec![BackendKind::Native, BackendKind::Tract];
+    if cfg!(feature = "ort") && std::env::var_os("ORT_DYLIB_PATH").is_some() {
+        kinds.push(BackendKind::Ort);
+    }
+    for kind in kinds {
+        let opts = EngineOptions {
+            scale: 1,
+            smoothing: false,
+            models: Models::Files {
+                autoencoder: data("models/size-cue-toy.onnx"),
+                lstm: None,
+            },
+            backend: BackendOptions {
+                kind,
+                threads: 1,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let mut engine = Engine::new(&rig, opts).unwrap();
+        assert!(engine.model_info().size_cue());
+        let frame = Frame {
+            mattes: &views,
+            subjects: Some(&centers),
+        };
+        let people = engine.process(&frame).unwrap();
+        assert_eq!(people.len(), 2, "{kind:?}");
+        let mut cues = Vec::new();
+        for p in people {
+            let factor = p.grid.edge() / 2.2;
+            // The engine turns the pose to world metres by pose_scale_m (1.1) times the factor.
+            let local = p.grid.world_to_grid(&Point3::from(nalgebra::Vector3::from(
+                p.joints_raw[0].map(f64::from),
+            )));
+            let cue = local / (1.1 * factor);
+            for c in [cue.x, cue.y, cue.z] {
+                assert!(
+                    (c - factor.ln()).abs() < 1e-4,
+                    "{kind:?}: cue {c}, factor {factor}"
+                );
+            }
+            assert_eq!(p.input().len(), 32 * 32 * 32);
+            assert_eq!(p.volume(), p.input(), "{kind:?}: the PVH channel");
+            cues.push(factor.ln());
+        }
+        println!("{kind:?}: cues read {cues:?}");
+        assert!(cues[0] < -0.2, "the small ball's box shrank: {cues:?}");
+        assert!(
+            cues[1].abs() < 1e-9,
+            "the large ball keeps the model's box: {cues:?}"
+        );
+    }
+}

@@ -1,7 +1,8 @@
 """The pose bias of a `pvhpose eval` run, from the people.jsonl it leaves per split: per frame the
 person nearest the truth's pelvis, raw joints. Prints MPJPE, mean bone lengths against the truth's,
 the pelvis's mean error (x, y, z mm, z up) and the pose bias (the mean over joints of the length
-of each joint's mean pelvis-relative error).
+of each joint's mean pelvis-relative error), over all frames and apart for the people whose box
+the engine shrank (a small person's, `pvhpose::zoom`) and those in the model's box.
 
     python eval_bias.py out/eval/X/test-seen/people.jsonl [more ...]
 """
@@ -15,16 +16,21 @@ BONES = [(0, 1), (1, 2), (2, 3), (3, 4), (7, 8), (8, 9), (13, 14), (14, 15), (18
          (23, 24)]
 
 
-def load(path):
-    truth, pred = [], []
+def load(path, edges=False):
+    """Truth and raw poses (frames, 26, 3) of the person nearest the truth's pelvis; with `edges`,
+    also each one's box edge (m)."""
+    truth, pred, edge = [], [], []
     for line in open(path):
         d = json.loads(line)
         if not d["people"] or d["truth"] is None:
             continue
         t = np.array(d["truth"])
+        q = min(d["people"], key=lambda q: np.linalg.norm(np.array(q["joints_raw"])[0] - t[0]))
         truth.append(t)
-        pred.append(min((np.array(q["joints_raw"]) for q in d["people"]), key=lambda q: np.linalg.norm(q[0] - t[0])))
-    return np.array(truth), np.array(pred)
+        pred.append(np.array(q["joints_raw"]))
+        edge.append(q["box"]["edge_m"])
+    out = np.array(truth), np.array(pred)
+    return (*out, np.array(edge)) if edges else out
 
 
 def bias(truth, pred):
@@ -36,13 +42,19 @@ def bias(truth, pred):
 
 def main(paths):
     for path in paths:
-        t, p = load(path)
+        t, p, e = load(path, edges=True)
         bones = lambda x: [np.linalg.norm(x[:, a] - x[:, b], axis=1).mean() for a, b in BONES]
         mpjpe, pelvis, pose = bias(t, p)
         print(f"{path}: {len(t)} frames, MPJPE {mpjpe:.1f} mm")
         print("  bones, truth m:", " ".join(f"{x:.3f}" for x in bones(t)))
         print("  bones, pred m: ", " ".join(f"{x:.3f}" for x in bones(p)))
         print(f"  pelvis error mm {np.round(pelvis, 1)}, pose bias {pose:.1f} mm")
+        full = e >= e.max() - 1e-6  # the model's box (the largest the engine gives)
+        for name, m in (("model's box", full), ("shrunk box", ~full)):
+            if m.any():
+                mpjpe, pelvis, pose = bias(t[m], p[m])
+                print(f"  {name}: {m.sum()} frames, MPJPE {mpjpe:.1f} mm, pelvis error mm {np.round(pelvis, 1)}, "
+                      f"pose bias {pose:.1f} mm")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@
 - onnx.checker (full check) must pass; metadata_props (keys `pvhpose.*`) describe the model;
 - onnxruntime (2 threads) is compared with PyTorch on real samples from --val (max abs diff) and
   timed; a few golden input/output pairs are written as .npy to --golden (default: `golden/`
-  next to the checkpoint): `sampleK_input.npy` (1, 1, 32, 32, 32), `sampleK_pose.npy` (1, 78),
+  next to the checkpoint): `sampleK_input.npy` (1, C, 32, 32, 32; C = 2 with the size cue), `sampleK_pose.npy` (1, 78),
   `sampleK_volume.npy` (1, 1, N, N, N), all float32, outputs from PyTorch.
 
 Graph only (to count multiply-adds of a model too big to store, e.g. the paper profile):
@@ -53,10 +53,16 @@ NATIVE_NOTE = ("native PVH: the volume was trained towards the hull of the same 
                "resolution (the paper's q), not the body's occupancy")
 
 
-def metadata(profile, scale, edge_m, training_data, stage, tta=False, target="truth"):
+SIZE_CUE = "ln_box_factor"
+
+
+def metadata(profile, scale, edge_m, training_data, stage, tta=False, target="truth", size_cue=False):
     out_res = 32 * scale
+    channels = 2 if size_cue else 1
     return {
         **({"pvhpose.tta": TTA_NOTE} if tta else {}),
+        # the engine fills channel 1 with ln(the box's edge / edge_m) (model.RtAE's size cue)
+        **({"pvhpose.size_cue": SIZE_CUE} if size_cue else {}),
         **({"pvhpose.volume_target": NATIVE_NOTE} if target == "native" else {}),
         "pvhpose.format_version": FORMAT_VERSION,
         "pvhpose.profile": profile,
@@ -64,8 +70,9 @@ def metadata(profile, scale, edge_m, training_data, stage, tta=False, target="tr
         "pvhpose.scale": str(scale),
         "pvhpose.input_name": "pvh",
         "pvhpose.input_res": str(32 * M.input_scale(profile, scale)),
-        "pvhpose.input_layout": "(1, 1, N, N, N) float32 [z][y][x], occupancy in [0, 1]"
-                                + ("; the 32^3 PVH tricubic up-sampled" if profile == "paper" else ""),
+        "pvhpose.input_layout": f"(1, {channels}, N, N, N) float32 [z][y][x], occupancy in [0, 1]"
+                                + ("; the 32^3 PVH tricubic up-sampled" if profile == "paper" else "")
+                                + ("; channel 1: ln(box edge / edge_m) in every voxel" if size_cue else ""),
         "pvhpose.output_res": str(out_res),
         "pvhpose.volume_output": f"volume: (1, 1, {out_res}, {out_res}, {out_res}) float32 [z][y][x], occupancy in [0, 1]",
         "pvhpose.pose_output": "pose: (1, 78) float32, joint-major (x, y, z) in the box frame (origin at the box centre, z up), divided by pose_scale_m",
@@ -82,7 +89,7 @@ def export_onnx(net, path, meta, weights=True):
     """Export `net` (eval mode, BatchNorm folded) at batch 1 and stamp the metadata."""
     net = M.fold_bn(copy.deepcopy(net).eval())
     n = 32 * M.input_scale(meta["pvhpose.profile"], int(meta["pvhpose.scale"]))
-    x = torch.zeros(1, 1, n, n, n)
+    x = torch.zeros(1, 2 if "pvhpose.size_cue" in meta else 1, n, n, n)
     with torch.no_grad(), warnings.catch_warnings():
         warnings.simplefilter("ignore", torch.jit.TracerWarning)  # the shapes are fixed on purpose
         warnings.simplefilter("ignore", DeprecationWarning)  # the TorchScript exporter: see the README
@@ -166,9 +173,6 @@ def main(argv=None):
         profile, scale, stage = ck["args"]["profile"], ck["args"]["scale"], ck["args"]["stage"]
         edge_m, training = ck["edge_m"], ck["training_data"]
         target = ck["args"].get("target", "truth")
-        if getattr(net, "size_cue", False):
-            ap.error(f"{a.ckpt}: a --size-cue trial; its second input channel has no place in the "
-                     "shipped graph nor in the engine")
     elif a.untrained:
         torch.manual_seed(0)
         if a.no_weights:  # uninitialised memory, no init cost: the paper's x2 FC has 1 G weights
@@ -187,17 +191,19 @@ def main(argv=None):
         net.tta = True
     tta = bool(getattr(net, "tta", False))  # also a checkpoint trained with train.py --tta
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage, tta, target), weights=not a.no_weights)
+    cue = bool(getattr(net, "size_cue", False))
+    export_onnx(net, a.out, metadata(profile, scale, edge_m, training, stage, tta, target, cue),
+                weights=not a.no_weights)
     print(f"wrote {a.out} ({os.path.getsize(a.out) / 2 ** 20:.1f} MB)")
     if a.no_weights:
         return
     n = 32 * M.input_scale(profile, scale)
     if a.val:
-        ds = data.SynthSet(a.val, input_scale=M.input_scale(profile, scale), limit=a.samples)
+        ds = data.SynthSet(a.val, input_scale=M.input_scale(profile, scale), limit=a.samples, size_cue=cue)
         inputs = [ds[i][0][None].numpy() for i in range(len(ds))]
     else:
         rng = np.random.default_rng(0)
-        inputs = [rng.random((1, 1, n, n, n), np.float32) for _ in range(a.samples)]
+        inputs = [rng.random((1, 2 if cue else 1, n, n, n), np.float32) for _ in range(a.samples)]
     dp, dv, outs, ms = verify(net, a.out, inputs)
     print(f"onnxruntime vs PyTorch on {len(inputs)} {'real' if a.val else 'random'} inputs: "
           f"max |d pose| {dp:.2e}, max |d volume| {dv:.2e}; onnxruntime {ms:.1f} ms/frame (2 threads)")

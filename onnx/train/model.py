@@ -119,17 +119,22 @@ class RtAE(nn.Module):
     def __init__(self, scale, bn=True, enc_res=0, tta=False, c32=None, head="fc", size_cue=False):
         super().__init__()
         self.scale = scale
-        # A trial, not exported: the input's second channel holds log(box factor) everywhere
-        # (`data.SynthSet(size_cue=True)`), which shifts the fc head's hidden layer and its
-        # pose, so that a child boxed to an adult's size need not be read with an adult's
-        # proportions (nor an adult with a child's). Both shifts start at zero. Under --tta the
-        # pose shift acts upwards only: the turned pass's x and y come back negated and cancel.
+        # The size cue: the input's second channel holds ln(box factor) everywhere (the box's
+        # edge over edge_m; `data.SynthSet(size_cue=True)`, the engine's `pvhpose.size_cue`),
+        # which shifts the fc head's hidden layer and its pose, so that a child boxed to an
+        # adult's size need not be read with an adult's proportions (nor an adult with a
+        # child's). Both shifts start at zero. Under --tta the pose shift acts upwards only: the
+        # turned pass's x and y come back negated and cancel. The channel is read with Gather
+        # (select) and the shifts are Gemms, ops every backend runs; only the PVH is turned.
         self.size_cue = size_cue
         if size_cue:
             if head != "fc":
                 raise ValueError("size_cue is for the fc head")
             self.cue_hidden = nn.Parameter(torch.zeros(512))
             self.cue_pose = nn.Parameter(torch.zeros(POSE_DIM))
+            # zero biases, so that the shifts export as Gemm (a bias-free linear is a MatMul)
+            self.register_buffer("cue_zero_h", torch.zeros(512), persistent=False)
+            self.register_buffer("cue_zero_p", torch.zeros(POSE_DIM), persistent=False)
         self.head_kind = head
         self.enc_res = enc_res
         self.c32 = c32 = c32 or RT_C32[scale]
@@ -177,11 +182,15 @@ class RtAE(nn.Module):
             self.head = nn.Sequential(up_block(c32, 2, bn), nn.Conv3d(2, 8, 3, 1, 1), Shuffle3d(2))
         nn.init.constant_([m for m in self.head.modules() if isinstance(m, nn.Conv3d)][-1].bias, OCCUPANCY_LOGIT)
 
-    def features(self, x):
+    def split_cue(self, x):
+        """(the PVH channel, the cue as (batch, 1) or None) of an input batch."""
+        if not self.size_cue:
+            return x, None
+        cue = x.select(1, 1).select(1, 0).select(1, 0).select(1, 0).unsqueeze(1)
+        return x.select(1, 0).unsqueeze(1), cue
+
+    def features(self, x, cue=None):
         e = self.encoder
-        cue = None
-        if self.size_cue:
-            cue, x = x[:, 1, 0, 0, 0:1], x[:, :1]
         x = e["c16b"](e["c16a"](e["c32"](x)))
         skip16 = x
         x = e["c8b"](e["c8a"](x))
@@ -193,22 +202,24 @@ class RtAE(nn.Module):
         if self.head_kind == "fc":
             if cue is None:
                 return self.pose(x4)
-            h = F.relu(self.pose[1](self.pose[0](x4)) + cue * self.cue_hidden)
-            return self.pose[3](h) + cue * self.cue_pose
+            h = F.relu(self.pose[1](self.pose[0](x4)) + F.linear(cue, self.cue_hidden[:, None], self.cue_zero_h))
+            return self.pose[3](h) + F.linear(cue, self.cue_pose[:, None], self.cue_zero_p)
         h = self.heat
         return soft_argmax(h["out"]((h["up"](x4) + h["skip"](skip8)) * 0.5), self.heat_coords)
 
-    def mean_pose(self, x, pose):
+    def mean_pose(self, x, pose, cue=None):
         if not self.tta:
             return pose
-        return (pose + self.features(rot180_z(x, self.rev32, self.zero32))[0] * self.rot180_sign) * 0.5
+        return (pose + self.features(rot180_z(x, self.rev32, self.zero32), cue)[0] * self.rot180_sign) * 0.5
 
     def encode(self, x):
-        return self.mean_pose(x, self.features(x)[0])
+        x, cue = self.split_cue(x)
+        return self.mean_pose(x, self.features(x, cue)[0], cue)
 
     def forward(self, x):
-        pose, skip8, skip16 = self.features(x)
-        pose = self.mean_pose(x, pose)
+        x, cue = self.split_cue(x)
+        pose, skip8, skip16 = self.features(x, cue)
+        pose = self.mean_pose(x, pose, cue)
         y = self.unpose(pose).reshape(-1, 32, 4, 4, 4)
         y = self.d8((self.up8(y) + skip8) * 0.5)
         y = self.d16((self.up16(y) + skip16) * 0.5)

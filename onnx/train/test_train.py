@@ -244,6 +244,50 @@ class TrainTest(unittest.TestCase):
         want = np.log(edges / 2.2)[:, None] * np.tile([0.0, 0.0, 1.0], 26)
         np.testing.assert_allclose((q2 - q0).numpy(), want, rtol=1e-5, atol=1e-6)
 
+    def test_the_size_cue_trains_at_its_rate_and_exports_for_every_backend(self):
+        import onnx
+        import model as M
+        out = os.path.join(self.tmp.name, "cue")
+        self.run_train(out, "--scale", "1", "--tta", "--size-cue", "--cue-lr-mult", "20", "--lr", "1e-4",
+                       "--steps", "2")
+        ck = torch.load(os.path.join(out, "last.pt"), map_location="cpu", weights_only=False)
+        groups = ck["optimizer"]["param_groups"]
+        self.assertEqual([g["mult"] for g in groups], [1.0, 20.0])
+        self.assertEqual(len(groups[1]["params"]), 2)  # cue_hidden, cue_pose
+        net = M.from_args(ck["args"])
+        net.load_state_dict(ck["model"])
+        with torch.no_grad():  # shifts large enough to matter, so the check below can fail
+            net.cue_hidden.normal_()
+            net.cue_pose.normal_()
+        torch.save({**ck, "model": net.state_dict()}, os.path.join(out, "moved.pt"))
+        path = os.path.join(self.tmp.name, "cue.onnx")
+        export.main(["--ckpt", os.path.join(out, "moved.pt"), "--out", path, "--val", self.val_dir,
+                     "--golden", os.path.join(self.tmp.name, "cue-golden")])
+        m = onnx.load(path)
+        meta = {p.key: p.value for p in m.metadata_props}
+        self.assertEqual(meta["pvhpose.size_cue"], "ln_box_factor")
+        dims = [d.dim_value for d in m.graph.input[0].type.tensor_type.shape.dim]
+        self.assertEqual(dims, [1, 2, 32, 32, 32])
+        # only ops the native executor plans (pvhpose-native's graph/nodes.rs); no Slice, no MatMul
+        native = {"Constant", "Identity", "Reshape", "Flatten", "Squeeze", "Unsqueeze", "Concat", "Expand",
+                  "Gather", "Relu", "Sigmoid", "Add", "Mul", "Gemm", "Transpose", "Conv"}
+        self.assertLessEqual({n.op_type for n in m.graph.node}, native)
+        golden = np.load(os.path.join(self.tmp.name, "cue-golden", "sample0_input.npy"))
+        self.assertEqual(golden.shape, (1, 2, 32, 32, 32))
+        sess = export.session(path)
+        net.eval()
+        for cue in (0.0, -0.4):
+            x = torch.from_numpy(golden.copy())
+            x[:, 1] = cue
+            with torch.no_grad():
+                want, vol = net(x)
+            got, got_vol = sess.run(None, {"pvh": x.numpy()})
+            np.testing.assert_allclose(got, want.numpy(), atol=1e-5)
+            np.testing.assert_allclose(got_vol, vol.numpy(), atol=1e-5)
+            if cue == 0.0:
+                at_zero = got
+        self.assertGreater(np.abs(got - at_zero).max(), 1e-3)  # the graph reads the cue
+
     def test_residual_blocks_start_as_identity(self):
         import model as M
         torch.manual_seed(1)

@@ -104,8 +104,10 @@ def parse(argv=None):
                     "the pose, beside MSE(pose), in either stage (0: off)")
     ap.add_argument("--mirror-margin", type=float, default=0.25, help="the hinge's margin, a fraction of the "
                     "distance between a truth and its side-swapped copy")
-    ap.add_argument("--size-cue", action="store_true", help="rt, fc head, a trial (not exported): the box "
-                    "factor's log as a second input channel, shifting the pose head (model.RtAE)")
+    ap.add_argument("--size-cue", action="store_true", help="rt, fc head: the box factor's log as a second "
+                    "input channel, shifting the pose head (model.RtAE; the engine's pvhpose.size_cue)")
+    ap.add_argument("--cue-lr-mult", type=float, default=1.0, help="the size cue's two shifts learn at this "
+                    "multiple of the learning rate (they start at zero, where the rest starts trained)")
     ap.add_argument("--rot90", type=int, default=1, help="random 90-degree rotations about z (0/1)")
     ap.add_argument("--small-angle-deg", type=float, default=0.0, help="extra resampled rotation")
     ap.add_argument("--val-samples", type=int, default=256)
@@ -241,7 +243,12 @@ def main(argv=None):
     net = M.from_args(vars(a))
     params = ([q for n in ENCODER_PARTS if hasattr(net, n) for q in getattr(net, n).parameters()]
               if a.stage == "encoder" else list(net.parameters()))
-    opt = optimizer(params, a)
+    mult = getattr(a, "cue_lr_mult", 1.0)
+    cue_params = {id(q) for n, q in net.named_parameters() if n.startswith("cue_")}
+    groups = [{"params": [q for q in params if id(q) not in cue_params], "mult": 1.0}]
+    if any(id(q) in cue_params for q in params):
+        groups.append({"params": [q for q in params if id(q) in cue_params], "mult": mult})
+    opt = optimizer(groups, a)
     step, epoch, pos, elapsed, best = 0, 0, 0, 0.0, float("inf")
     if ck:
         net.load_state_dict(ck.get("raw_model", ck["model"]))
@@ -302,7 +309,7 @@ def main(argv=None):
             lm = mirror_hinge(q, p, getattr(a, "mirror_margin", 0.25)) if w > 0 else torch.zeros(())
             loss = loss + (a.lam if a.stage == "full" else 1.0) * w * lm
             for g in opt.param_groups:
-                g["lr"] = lr_at(a, step)
+                g["lr"] = lr_at(a, step) * g.get("mult", 1.0)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()

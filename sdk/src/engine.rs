@@ -215,16 +215,16 @@ impl Person {
     /// `[k][j][i]` (z slowest): built by the engine's [`FrontEnd`], so nobody need build
     /// it again (for a picture, a baseline or a check).
     pub fn input(&self) -> &[f32] {
-        &self.input
+        &self.input[..self.input.len().min(INPUT_RES.pow(3))]
     }
 
     /// The input PVH as a 3-D view `[k][j][i]`.
     pub fn input_view(&self) -> Result<ndarray::ArrayView3<'_, f32>> {
         let n = self.grid.res();
-        ndarray::ArrayView3::from_shape((n, n, n), &self.input).map_err(|e| {
+        ndarray::ArrayView3::from_shape((n, n, n), self.input()).map_err(|e| {
             Error::InvalidGrid(format!(
                 "input of {} values for {n}^3: {e}",
-                self.input.len()
+                self.input().len()
             ))
         })
     }
@@ -249,7 +249,7 @@ impl Person {
     /// the network's volume (the viewer shows both).
     pub fn input_mesh(&self, iso: f32) -> Result<crate::mesh::Mesh> {
         crate::mesh::marching_cubes(
-            &self.input,
+            self.input(),
             self.grid.res(),
             &self.grid.index_to_world_matrix(),
             iso,
@@ -369,7 +369,8 @@ impl Engine {
                     joint_quality: [0.0; NUM_JOINTS],
                     grid: unused,
                     volume_grid: unused.with_res(out_res)?,
-                    input: vec![0.0; INPUT_RES.pow(3)],
+                    // the PVH, then the size cue's channel when the model reads one
+                    input: vec![0.0; info.input().len()],
                     volume: vec![0.0; out_res.pow(3)],
                 })
             })
@@ -614,14 +615,16 @@ impl Engine {
         // `previous` is empty, and the box is sized by the hull in it.
         let size = self.previous.get(p).map(HullSize::of_subject);
         let person = &mut self.people[p];
-        let grid = self.front.person_input(
-            self.centers[p],
-            size,
-            mattes,
-            &self.opts.zoom,
-            &mut person.input,
-        )?;
+        // With a size cue the PVH is followed by its channel (ModelInfo::size_cue).
+        let (pvh, cue) = person
+            .input
+            .split_at_mut_checked(INPUT_RES.pow(3))
+            .ok_or_else(|| Error::InvalidGrid("the network reads less than a PVH".into()))?;
+        let grid = self
+            .front
+            .person_input(self.centers[p], size, mattes, &self.opts.zoom, pvh)?;
         let zoom = grid.edge() / self.front.box_edge();
+        cue.fill(crate::model::size_cue(grid.edge(), self.front.box_edge()));
         self.clock.lap(Stage::Pvh);
         self.net.run(
             &person.input,

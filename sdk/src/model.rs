@@ -25,6 +25,7 @@
 //! | `pvhpose.pose_scale_m` | the pose output is in units of this many metres | same, for input and output |
 //! | `pvhpose.joints` | comma-separated, must equal [`crate::skeleton::JOINTS`] | same |
 //! | `pvhpose.input_name` | graph input name (default `pvh`) | default `poses` |
+//! | `pvhpose.size_cue` | optional, `ln_box_factor` (rt only): the input has a second channel holding ln(box edge / `edge_m`) in every voxel | - |
 //!
 //! Optional and kept for reports: `pvhpose.stage`, `pvhpose.git_commit`,
 //! `pvhpose.training_data`, `pvhpose.frame`; every property, pvhpose's or not, is kept in
@@ -150,6 +151,7 @@ pub struct ModelInfo {
     git_commit: Option<String>,
     training_data: Option<String>,
     input: TensorSpec,
+    size_cue: bool,
     outputs: Vec<TensorSpec>,
     /// `outputs[i]` is the graph's output number `graph_outputs[i]`.
     graph_outputs: Vec<usize>,
@@ -224,6 +226,13 @@ impl ModelInfo {
     /// The network's one input.
     pub fn input(&self) -> &TensorSpec {
         &self.input
+    }
+
+    /// Whether the input carries the size cue (`pvhpose.size_cue`): after the PVH, a second
+    /// channel holding [`size_cue`] of the box in every voxel. A child boxed to an adult's
+    /// size looks like an adult to the network; the cue says by how much the box shrank.
+    pub fn size_cue(&self) -> bool {
+        self.size_cue
     }
 
     /// The network's outputs in pvhpose's order: the pose ([`POSE_OUTPUT`]), then for an
@@ -550,6 +559,22 @@ fn validate(proto: &pb::ModelProto, origin: &str) -> Result<ModelInfo> {
                     "metadata `pvhpose.edge_m` is missing; expected the training box edge in metres, e.g. 2.2",
                 ));
             }
+            let channels = match meta.get("size_cue") {
+                None => 1,
+                Some(SIZE_CUE) if profile == Profile::Rt => 2,
+                Some(SIZE_CUE) => return Err(invalid(
+                    origin,
+                    format!(
+                        "metadata `pvhpose.size_cue` on a {profile} model; only rt models read it"
+                    ),
+                )),
+                Some(other) => {
+                    return Err(invalid(
+                        origin,
+                        format!("metadata `pvhpose.size_cue` is `{other}`; expected `{SIZE_CUE}`"),
+                    ))
+                }
+            };
             let kind = ModelKind::Autoencoder {
                 scale: scale as u32,
                 input_res,
@@ -562,7 +587,7 @@ fn validate(proto: &pb::ModelProto, origin: &str) -> Result<ModelInfo> {
             (
                 kind,
                 "pvh",
-                vec![1, 1, input_res, input_res, input_res],
+                vec![1, channels, input_res, input_res, input_res],
                 outputs,
             )
         }
@@ -634,11 +659,22 @@ fn validate(proto: &pb::ModelProto, origin: &str) -> Result<ModelInfo> {
         stage: meta.get("stage").map(str::to_owned),
         git_commit: meta.get("git_commit").map(str::to_owned),
         training_data: meta.get("training_data").map(str::to_owned),
+        // checked above: only an rt autoencoder's may be present
+        size_cue: matches!(kind, ModelKind::Autoencoder { .. }) && meta.get("size_cue").is_some(),
         input,
         outputs,
         graph_outputs,
         props,
     })
+}
+
+/// The value of `pvhpose.size_cue` this library reads.
+const SIZE_CUE: &str = "ln_box_factor";
+
+/// The size cue of a box of edge `edge` metres for a model trained on `model_edge` metres:
+/// ln(edge / model_edge), 0 for the model's own box, negative for a small person's.
+pub fn size_cue(edge: f64, model_edge: f64) -> f32 {
+    (edge / model_edge).ln() as f32
 }
 
 fn spec(name: &str, shape: &[usize]) -> TensorSpec {
