@@ -562,12 +562,14 @@ fn validate(proto: &pb::ModelProto, origin: &str) -> Result<ModelInfo> {
             let channels = match meta.get("size_cue") {
                 None => 1,
                 Some(SIZE_CUE) if profile == Profile::Rt => 2,
-                Some(SIZE_CUE) => return Err(invalid(
-                    origin,
-                    format!(
+                Some(SIZE_CUE) => {
+                    return Err(invalid(
+                        origin,
+                        format!(
                         "metadata `pvhpose.size_cue` on a {profile} model; only rt models read it"
                     ),
-                )),
+                    ))
+                }
                 Some(other) => {
                     return Err(invalid(
                         origin,
