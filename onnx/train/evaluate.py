@@ -136,8 +136,15 @@ class Model:
         self.has_volume = "volume" in self.outputs
         self.pose_scale = float(self.meta["pvhpose.pose_scale_m"])
         self.name = os.path.basename(path)
+        # A size-cue model reads ln(box edge / edge_m) as a second channel, as the engine fills it.
+        cue = self.meta.get("pvhpose.size_cue")
+        if cue not in (None, "ln_box_factor"):
+            raise SystemExit(f"{path}: unknown pvhpose.size_cue {cue!r}")
+        self.size_cue = cue is not None
 
-    def run(self, x):
+    def run(self, x, zoom=1.0):
+        if self.size_cue:
+            x = np.concatenate([x, np.full_like(x, np.log(zoom))], axis=1)
         out = dict(zip(self.outputs, self.sess.run(None, {"pvh": x})))
         return out["pose"].reshape(26, 3) * self.pose_scale, out.get("volume")
 
@@ -166,8 +173,9 @@ def evaluate(model, ds, lstm_sess, lstm_scale, limit=None):
         s, j = ds.index[i]
         shard, res_list = ds.shards[s]
         inp = shard["input"][j].astype(np.float32) / 255
-        raw[i], vol = model.run(inp[None, None])
-        raw[i] *= ds.zoom(shard, j)  # a small person's box: the engine scales the pose back
+        z = ds.zoom(shard, j)
+        raw[i], vol = model.run(inp[None, None], z)
+        raw[i] *= z  # a small person's box: the engine scales the pose back
         truth[i] = np.asarray(shard["joints"][j], np.float64)
         if model.has_volume:
             ds.out_res = res

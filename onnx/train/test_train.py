@@ -287,6 +287,12 @@ class TrainTest(unittest.TestCase):
             if cue == 0.0:
                 at_zero = got
         self.assertGreater(np.abs(got - at_zero).max(), 1e-3)  # the graph reads the cue
+        # evaluate.py fills the channel from the box factor as the engine does
+        import evaluate
+        ev = evaluate.Model(path)
+        pvh = golden[:, :1].copy()
+        pose, _ = ev.run(pvh, np.exp(-0.4))
+        np.testing.assert_allclose(pose.reshape(1, -1), got * ev.pose_scale, atol=1e-5)
 
     def test_residual_blocks_start_as_identity(self):
         import model as M
