@@ -371,7 +371,8 @@ pvh_status pvh_engine_options_set_network_threads(struct pvh_engine_options *opt
 // `options` is NULL or live settings used by no other thread now.
 pvh_status pvh_engine_options_set_pvh_threads(struct pvh_engine_options *options, uint32_t threads);
 
-// A folder holding `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx` (copied); NULL: the
+// A folder holding `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx` (copied), and a scale's
+// own `pvhpose-lstm-x{scale}.onnx` where it has one (used for that scale); NULL: the
 // models compiled into the library.
 //
 // # Safety

@@ -582,6 +582,68 @@ fn native_and_tract_engines_agree_frame_by_frame() {
 }
 
 #[test]
+fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
+    // x1 ships with an LSTM trained on its own poses (pvhpose-lstm-x1.onnx); x2 and x4 share
+    // pvhpose-lstm.onnx. The bundled engine, a models folder and explicit files must all
+    // smooth each scale with the same file, and the two LSTMs must smooth differently
+    // (else this test could not tell which one ran).
+    use pvhpose::engine::Models;
+    let onnx = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../onnx");
+    let (gen, samples) = clip_frames(7);
+    let smoothed = |scale: usize, models: Models| -> Vec<Pose> {
+        let opts = EngineOptions {
+            scale,
+            models,
+            ..Default::default()
+        };
+        let mut engine = Engine::new(gen.rig(), opts).unwrap();
+        samples
+            .iter()
+            .map(|s| {
+                let v = views(&gen, s);
+                let people = engine.process(&Frame::new(&v)).unwrap();
+                assert_eq!(people.len(), 1);
+                people[0].joints_smoothed.expect("smoothing is on")
+            })
+            .collect()
+    };
+    let files = |scale: usize, lstm: &str| Models::Files {
+        autoencoder: onnx.join(format!("pvhpose-x{scale}.onnx")),
+        lstm: Some(onnx.join(lstm)),
+    };
+    let worst = |a: &[Pose], b: &[Pose]| -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| mpjpe_mm(p, q))
+            .fold(0.0, f64::max)
+    };
+    assert_eq!(Models::lstm_in(&onnx, 1), onnx.join("pvhpose-lstm-x1.onnx"));
+    assert_eq!(Models::lstm_in(&onnx, 2), onnx.join("pvhpose-lstm.onnx"));
+    let own = smoothed(1, files(1, "pvhpose-lstm-x1.onnx"));
+    let shared = smoothed(1, files(1, "pvhpose-lstm.onnx"));
+    let bundled = smoothed(1, Models::Bundled);
+    let dir = smoothed(1, Models::Dir(onnx.clone()));
+    let apart = worst(&own, &shared);
+    println!(
+        "x1: own vs shared LSTM up to {apart:.2} mm; bundled {:.2e}, folder {:.2e} mm from own",
+        worst(&bundled, &own),
+        worst(&dir, &own)
+    );
+    assert!(apart > 1.0, "the two LSTMs smooth alike ({apart} mm)");
+    assert!(
+        worst(&bundled, &own) < 1e-6,
+        "bundled x1 did not use x1's LSTM"
+    );
+    assert!(
+        worst(&dir, &own) < 1e-6,
+        "the folder's x1 did not use x1's LSTM"
+    );
+    let x2 = smoothed(2, files(2, "pvhpose-lstm.onnx"));
+    assert!(worst(&smoothed(2, Models::Bundled), &x2) < 1e-6);
+    assert!(worst(&smoothed(2, Models::Dir(onnx.clone())), &x2) < 1e-6);
+}
+
+#[test]
 fn the_size_cue_reaches_the_network_on_every_backend() {
     // tests/data/models/size-cue-toy.onnx (make_size_cue_toy.py) returns the cue channel's
     // value as every pose coordinate and the PVH channel as its volume. A ball a child's size

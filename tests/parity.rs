@@ -1,7 +1,8 @@
 //! The shipped networks give PyTorch's outputs, through tract, through pvhpose's native
 //! executor and through onnxruntime.
 //!
-//! Golden pairs live in `tests/data/models/golden-<model>/` (`x1`, `x2`, `x4`, `lstm`), written
+//! Golden pairs live in `tests/data/models/golden-<model>/` (`x1`, `x2`, `x4`, `lstm`,
+//! `lstm-x1`: [`Bundled::tag`]), written
 //! by `onnx/train/export.py` and `onnx/train/lstm.py` from PyTorch: `sampleK_input.npy`,
 //! `sampleK_pose.npy`, `sampleK_volume.npy` for an autoencoder, `sampleK_poses.npy` and
 //! `sampleK_pose.npy` for the LSTM. Every golden folder is checked, and every shipped model
@@ -105,10 +106,7 @@ fn golden_tags() -> Vec<String> {
 }
 
 fn tag_of(b: &Bundled) -> String {
-    match b.scale {
-        Some(s) => format!("x{s}"),
-        None => "lstm".into(),
-    }
+    b.tag()
 }
 
 fn bundled_for(tag: &str) -> Option<&'static Bundled> {

@@ -158,7 +158,8 @@ pub unsafe extern "C" fn pvh_engine_options_set_pvh_threads(
     }
 }
 
-/// A folder holding `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx` (copied); NULL: the
+/// A folder holding `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx` (copied), and a scale's
+/// own `pvhpose-lstm-x{scale}.onnx` where it has one (used for that scale); NULL: the
 /// models compiled into the library.
 ///
 /// # Safety

@@ -146,7 +146,8 @@ pub struct EvalConfig {
     pub scales: Vec<usize>,
     /// Box sources: one engine each (per scale).
     pub boxes: Vec<Boxes>,
-    /// Folder of `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx`.
+    /// Folder of `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx` (a scale's own
+    /// `pvhpose-lstm-x{scale}.onnx` first, as the engine loads it).
     pub models: PathBuf,
     /// Matte fault profile: none, realistic or harsh (the written sets: realistic).
     pub faults: String,

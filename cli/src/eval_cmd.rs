@@ -46,7 +46,8 @@ pub struct EvalArgs {
     fps: f64,
     #[command(flatten)]
     motion: MotionArgs,
-    /// Folder of pvhpose-x{1,2,4}.onnx and pvhpose-lstm.onnx.
+    /// Folder of pvhpose-x{1,2,4}.onnx and pvhpose-lstm.onnx (a scale's own
+    /// pvhpose-lstm-x{scale}.onnx first, when present).
     #[arg(long, default_value = "onnx")]
     models: PathBuf,
     /// Segmentation faults: none, realistic or harsh.

@@ -103,7 +103,12 @@ fn run(m: &pb::ModelProto, isa: Isa) -> Vec<Vec<f32>> {
 #[test]
 fn every_kernel_runs_the_shipped_networks_as_the_portable_one_does() {
     let isas = runnable();
-    for file in ["pvhpose-x1.onnx", "pvhpose-x2.onnx", "pvhpose-lstm.onnx"] {
+    for file in [
+        "pvhpose-x1.onnx",
+        "pvhpose-x2.onnx",
+        "pvhpose-lstm.onnx",
+        "pvhpose-lstm-x1.onnx",
+    ] {
         let m = model(file);
         let want = run(&m, Isa::Portable);
         for &isa in &isas[1..] {
@@ -128,12 +133,17 @@ fn every_kernel_runs_the_shipped_networks_as_the_portable_one_does() {
 fn multiply_adds_are_those_onnx_shape_inference_counts() {
     // onnx/train/macs.py over the shipped graphs (Conv and Gemm; onnx/README.md), and the
     // LSTM's by hand: 5 steps x (512 x (78 + 128) + 512 x (128 + 128)) + its 128 -> 78 Gemm.
+    // x1 reads the size cue: two Gemms from its one value, 1 -> 512 and 1 -> 78.
     let cases = [
-        ("pvhpose-x1.onnx", 459_515_904u64),
+        ("pvhpose-x1.onnx", 459_515_904u64 + 512 + 78),
         ("pvhpose-x2.onnx", 498_444_288),
         ("pvhpose-x4.onnx", 488_712_192),
         (
             "pvhpose-lstm.onnx",
+            5 * (512 * (78 + 128) + 512 * (128 + 128)) + 128 * 78,
+        ),
+        (
+            "pvhpose-lstm-x1.onnx",
             5 * (512 * (78 + 128) + 512 * (128 + 128)) + 128 * 78,
         ),
     ];

@@ -2,8 +2,11 @@
 must agree with it).
 
     python onnx/train/evaluate.py --models onnx/pvhpose-x1.onnx onnx/pvhpose-x2.onnx \
-        onnx/pvhpose-x4.onnx --lstm onnx/pvhpose-lstm.onnx \
-        --data out/synth/test-unseen out/synth/test-seen --out onnx/eval
+        onnx/pvhpose-x4.onnx --lstm onnx/pvhpose-lstm-x1.onnx onnx/pvhpose-lstm.onnx \
+        onnx/pvhpose-lstm.onnx --data out/synth/test-unseen out/synth/test-seen --out onnx/eval
+
+`--lstm` takes one file for every model, or one per model in `--models`' order (the engine
+smooths x1 with its own `pvhpose-lstm-x1.onnx`, the other scales with `pvhpose-lstm.onnx`).
 
 Runs the .onnx files through onnxruntime (batch 1, as shipped) over each data set and reports,
 per model and data set:
@@ -262,25 +265,31 @@ def markdown(rows):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--models", nargs="+", required=True)
-    ap.add_argument("--lstm")
+    ap.add_argument("--lstm", nargs="+", default=[],
+                    help="one LSTM for every model, or one per model in --models' order")
     ap.add_argument("--data", nargs="+", required=True)
     ap.add_argument("--limit", type=int)
     ap.add_argument("--out", required=True)
     a = ap.parse_args(argv)
-    lstm_sess = lstm_scale = None
-    if a.lstm:
-        lstm_sess = ort.InferenceSession(a.lstm, providers=["CPUExecutionProvider"])
-        lstm_scale = float(meta(a.lstm)["pvhpose.pose_scale_m"])
+    if len(a.lstm) not in (0, 1, len(a.models)):
+        ap.error(f"--lstm: {len(a.lstm)} files for {len(a.models)} models; expected one, or one per model")
+    lstms = a.lstm * len(a.models) if len(a.lstm) == 1 else a.lstm
+    sessions = {}
+    for p in set(lstms):
+        sessions[p] = (ort.InferenceSession(p, providers=["CPUExecutionProvider"]),
+                       float(meta(p)["pvhpose.pose_scale_m"]))
     rows = []
     for d in a.data:
         ds = data.SynthSet([d])
-        for p in a.models:
+        for k, p in enumerate(a.models):
+            lstm_sess, lstm_scale = sessions[lstms[k]] if lstms else (None, None)
             r = evaluate(Model(p), ds, lstm_sess, lstm_scale, a.limit)
             rows.append(r)
             print({k: v for k, v in r.items() if k not in ("per_frame_mm", "per_frame_lstm_mm", "per_action")}, flush=True)
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "eval.json"), "w") as f:
-        json.dump({"models": {p: meta(p) for p in a.models}, "lstm": a.lstm, "rows": rows}, f, indent=1)
+        json.dump({"models": {p: meta(p) for p in a.models},
+                   "lstm": dict(zip(a.models, lstms)) if lstms else None, "rows": rows}, f, indent=1)
     with open(os.path.join(a.out, "eval.md"), "w") as f:
         f.write(markdown(rows))
     print(markdown(rows))

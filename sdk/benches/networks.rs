@@ -87,10 +87,7 @@ fn backends() -> Vec<BackendKind> {
 fn bench(c: &mut Criterion) {
     let kinds = backends();
     for b in bundled::ALL {
-        let tag = match b.scale {
-            Some(s) => format!("x{s}"),
-            None => "lstm".to_owned(),
-        };
+        let tag = b.tag();
         let mut group = c.benchmark_group(format!("network_{tag}"));
         group
             .sample_size(10)

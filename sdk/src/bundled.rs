@@ -19,13 +19,25 @@ pub struct Bundled {
     pub file: &'static str,
     /// What error messages call it: `bundled pvhpose-x1.onnx`.
     pub name: &'static str,
-    /// `Some(scale)` for an autoencoder, None for the LSTM.
+    /// `Some(scale)` for an autoencoder, None for an LSTM.
     pub scale: Option<u32>,
+    /// For an LSTM trained on one autoencoder's poses, that autoencoder's scale: the
+    /// engine smooths that scale with it. None for the LSTM of every other scale.
+    pub lstm_for: Option<u32>,
     /// The ONNX file's bytes.
     pub bytes: &'static [u8],
 }
 
 impl Bundled {
+    /// A short name for tables and test folders: `x1`, `lstm-x1` (x1's own LSTM), `lstm`.
+    pub fn tag(&self) -> String {
+        match (self.scale, self.lstm_for) {
+            (Some(s), _) => format!("x{s}"),
+            (None, Some(s)) => format!("lstm-x{s}"),
+            (None, None) => "lstm".into(),
+        }
+    }
+
     /// The model as a [`ModelSource`] for [`crate::backend::load`].
     pub fn source(&self) -> ModelSource<'static> {
         ModelSource::Bytes {
@@ -36,22 +48,26 @@ impl Bundled {
 }
 
 macro_rules! bundle {
-    ($file:literal, $scale:expr) => {
+    ($file:literal, $scale:expr, $lstm_for:expr) => {
         Bundled {
             file: $file,
             name: concat!("bundled ", $file),
             scale: $scale,
+            lstm_for: $lstm_for,
             bytes: include_bytes!(concat!("../../onnx/", $file)),
         }
     };
 }
 
-/// Every shipped network: the autoencoders by scale, then the LSTM.
+/// Every shipped network: the autoencoders by scale, then the LSTMs. An LSTM learns the
+/// errors of the poses it was trained on, so a network trained apart from the others ships
+/// with its own (`pvhpose-lstm-x{scale}.onnx`); the rest share `pvhpose-lstm.onnx`.
 pub const ALL: &[Bundled] = &[
-    bundle!("pvhpose-x1.onnx", Some(1)),
-    bundle!("pvhpose-x2.onnx", Some(2)),
-    bundle!("pvhpose-x4.onnx", Some(4)),
-    bundle!("pvhpose-lstm.onnx", None),
+    bundle!("pvhpose-x1.onnx", Some(1), None),
+    bundle!("pvhpose-x2.onnx", Some(2), None),
+    bundle!("pvhpose-x4.onnx", Some(4), None),
+    bundle!("pvhpose-lstm-x1.onnx", None, Some(1)),
+    bundle!("pvhpose-lstm.onnx", None, None),
 ];
 
 /// The shipped autoencoder of the given volume scale (1, 2 or 4), if this build has it.
@@ -59,9 +75,18 @@ pub fn autoencoder(scale: u32) -> Option<&'static Bundled> {
     ALL.iter().find(|b| b.scale == Some(scale))
 }
 
-/// The shipped temporal model, if this build has it.
+/// The shared temporal model (`pvhpose-lstm.onnx`), if this build has it.
 pub fn lstm() -> Option<&'static Bundled> {
-    ALL.iter().find(|b| b.scale.is_none())
+    ALL.iter()
+        .find(|b| b.scale.is_none() && b.lstm_for.is_none())
+}
+
+/// The temporal model that smooths the given scale's poses: that scale's own LSTM when
+/// one is shipped, else the shared one.
+pub fn lstm_for(scale: u32) -> Option<&'static Bundled> {
+    ALL.iter()
+        .find(|b| b.scale.is_none() && b.lstm_for == Some(scale))
+        .or_else(lstm)
 }
 
 /// [`autoencoder`], or an error that lists what this build ships.
@@ -80,15 +105,22 @@ pub fn expect_autoencoder(scale: u32) -> Result<&'static Bundled> {
 
 /// [`lstm`], or an error that lists what this build ships.
 pub fn expect_lstm() -> Result<&'static Bundled> {
-    lstm().ok_or_else(|| {
-        Error::arg(
-            "lstm",
-            format!(
-                "this pvhpose build ships no LSTM (it ships {}); expected a model file given explicitly",
-                shipped()
-            ),
-        )
-    })
+    lstm().ok_or_else(no_lstm)
+}
+
+/// [`lstm_for`], or an error that lists what this build ships.
+pub fn expect_lstm_for(scale: u32) -> Result<&'static Bundled> {
+    lstm_for(scale).ok_or_else(no_lstm)
+}
+
+fn no_lstm() -> Error {
+    Error::arg(
+        "lstm",
+        format!(
+            "this pvhpose build ships no LSTM (it ships {}); expected a model file given explicitly",
+            shipped()
+        ),
+    )
 }
 
 fn shipped() -> String {

@@ -27,7 +27,7 @@
 //! between frames); the network's threads are the backend's (the native backend's team
 //! is its own too).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use nalgebra::{Point3, Vector3};
@@ -57,7 +57,9 @@ pub enum Models {
     /// default): no files to manage.
     #[default]
     Bundled,
-    /// A folder holding `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx`, as `onnx/`.
+    /// A folder holding `pvhpose-x{1,2,4}.onnx` and `pvhpose-lstm.onnx`, as `onnx/`; a
+    /// scale's own LSTM, `pvhpose-lstm-x{scale}.onnx`, is used instead when present
+    /// ([`Models::lstm_in`]).
     Dir(PathBuf),
     /// Explicit files (the LSTM may be absent when smoothing is off).
     Files {
@@ -66,6 +68,21 @@ pub enum Models {
         /// The temporal LSTM.
         lstm: Option<PathBuf>,
     },
+}
+
+impl Models {
+    /// The LSTM file of a models folder for `scale`: the scale's own
+    /// (`pvhpose-lstm-x{scale}.onnx`, trained on that network's poses) when the folder has
+    /// it, else the shared `pvhpose-lstm.onnx`. An LSTM learns the errors of the network it
+    /// was trained behind, and smooths another network's poses worse (`onnx/README.md`).
+    pub fn lstm_in(dir: &Path, scale: u32) -> PathBuf {
+        let own = dir.join(format!("pvhpose-lstm-x{scale}.onnx"));
+        if own.is_file() {
+            own
+        } else {
+            dir.join("pvhpose-lstm.onnx")
+        }
+    }
 }
 
 /// How the engine is set up. `Default` gives x2, the native backend, the bundled models,
@@ -782,7 +799,7 @@ fn load_models(o: &EngineOptions) -> Result<Loaded> {
         Models::Dir(d) => {
             let ae = backend::load(&d.join(format!("pvhpose-x{scale}.onnx")), &o.backend)?;
             let lstm = if o.smoothing {
-                Some(backend::load(&d.join("pvhpose-lstm.onnx"), &o.backend)?)
+                Some(backend::load(&Models::lstm_in(d, scale), &o.backend)?)
             } else {
                 None
             };
@@ -814,7 +831,7 @@ fn bundled_models(o: &EngineOptions, scale: u32) -> Result<Loaded> {
     )?;
     let lstm = if o.smoothing {
         Some(backend::load(
-            crate::bundled::expect_lstm()?.source(),
+            crate::bundled::expect_lstm_for(scale)?.source(),
             &o.backend,
         )?)
     } else {
