@@ -583,8 +583,8 @@ fn native_and_tract_engines_agree_frame_by_frame() {
 
 #[test]
 fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
-    // x1 ships with an LSTM trained on its own poses (pvhpose-lstm-x1.onnx); x2 and x4 share
-    // pvhpose-lstm.onnx. The bundled engine, a models folder and explicit files must all
+    // x1 and x2 ship with LSTMs trained on their own poses (pvhpose-lstm-x{1,2}.onnx); x4
+    // uses the shared pvhpose-lstm.onnx. The bundled engine, a models folder and explicit files must all
     // smooth each scale with the same file, and the two LSTMs must smooth differently
     // (else this test could not tell which one ran).
     use pvhpose::engine::Models;
@@ -617,30 +617,36 @@ fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
             .map(|(p, q)| mpjpe_mm(p, q))
             .fold(0.0, f64::max)
     };
-    assert_eq!(Models::lstm_in(&onnx, 1), onnx.join("pvhpose-lstm-x1.onnx"));
-    assert_eq!(Models::lstm_in(&onnx, 2), onnx.join("pvhpose-lstm.onnx"));
-    let own = smoothed(1, files(1, "pvhpose-lstm-x1.onnx"));
-    let shared = smoothed(1, files(1, "pvhpose-lstm.onnx"));
-    let bundled = smoothed(1, Models::Bundled);
-    let dir = smoothed(1, Models::Dir(onnx.clone()));
-    let apart = worst(&own, &shared);
-    println!(
-        "x1: own vs shared LSTM up to {apart:.2} mm; bundled {:.2e}, folder {:.2e} mm from own",
-        worst(&bundled, &own),
-        worst(&dir, &own)
-    );
-    assert!(apart > 1.0, "the two LSTMs smooth alike ({apart} mm)");
-    assert!(
-        worst(&bundled, &own) < 1e-6,
-        "bundled x1 did not use x1's LSTM"
-    );
-    assert!(
-        worst(&dir, &own) < 1e-6,
-        "the folder's x1 did not use x1's LSTM"
-    );
-    let x2 = smoothed(2, files(2, "pvhpose-lstm.onnx"));
-    assert!(worst(&smoothed(2, Models::Bundled), &x2) < 1e-6);
-    assert!(worst(&smoothed(2, Models::Dir(onnx.clone())), &x2) < 1e-6);
+    for scale in [1, 2] {
+        let file = format!("pvhpose-lstm-x{scale}.onnx");
+        assert_eq!(Models::lstm_in(&onnx, scale as u32), onnx.join(&file));
+        let own = smoothed(scale, files(scale, &file));
+        let shared = smoothed(scale, files(scale, "pvhpose-lstm.onnx"));
+        let bundled = smoothed(scale, Models::Bundled);
+        let dir = smoothed(scale, Models::Dir(onnx.clone()));
+        let apart = worst(&own, &shared);
+        println!(
+            "x{scale}: own vs shared LSTM up to {apart:.2} mm; bundled {:.2e}, folder {:.2e} mm from own",
+            worst(&bundled, &own),
+            worst(&dir, &own)
+        );
+        assert!(
+            apart > 1.0,
+            "x{scale}: the two LSTMs smooth alike ({apart} mm)"
+        );
+        assert!(
+            worst(&bundled, &own) < 1e-6,
+            "bundled x{scale} did not use its own LSTM"
+        );
+        assert!(
+            worst(&dir, &own) < 1e-6,
+            "the folder's x{scale} did not use its own LSTM"
+        );
+    }
+    // x4 has none of its own: the shared file, bundled and from a folder.
+    assert_eq!(Models::lstm_in(&onnx, 4), onnx.join("pvhpose-lstm.onnx"));
+    let x4 = pvhpose::bundled::lstm_for(4).expect("an LSTM is shipped");
+    assert_eq!(x4.file, "pvhpose-lstm.onnx");
 }
 
 #[test]

@@ -67,6 +67,7 @@ pub const ALL: &[Bundled] = &[
     bundle!("pvhpose-x2.onnx", Some(2), None),
     bundle!("pvhpose-x4.onnx", Some(4), None),
     bundle!("pvhpose-lstm-x1.onnx", None, Some(1)),
+    bundle!("pvhpose-lstm-x2.onnx", None, Some(2)),
     bundle!("pvhpose-lstm.onnx", None, None),
 ];
 
