@@ -294,6 +294,37 @@ class TrainTest(unittest.TestCase):
         pose, _ = ev.run(pvh, np.exp(-0.4))
         np.testing.assert_allclose(pose.reshape(1, -1), got * ev.pose_scale, atol=1e-5)
 
+    def test_init_gives_a_trained_decoder_a_newer_encoder_with_its_size_cue(self):
+        # train.py --init-all OLD --init NEW: NEW's encoder, pose head and cue shifts, OLD's
+        # decoder (how r9a's x4 took r8c's x2 encoder); a model without a cue leaves them at zero.
+        import model as M
+        t = self.tmp.name
+        new = M.build("rt", 2, tta=True, size_cue=True)
+        with torch.no_grad():
+            new.cue_hidden.normal_()
+            new.cue_pose.normal_()
+        torch.save({"model": new.state_dict()}, os.path.join(t, "new.pt"))
+        net = M.build("rt", 4, tta=True, c32=3, size_cue=True)
+        before = {k: v.clone() for k, v in net.state_dict().items()}
+        train.load_encoder(net, os.path.join(t, "new.pt"))
+        got, want = net.state_dict(), new.state_dict()
+        for k, v in got.items():
+            if k.split(".")[0] in train.ENCODER_PARTS:
+                self.assertTrue(torch.equal(v, want[k]), k)
+            else:
+                self.assertTrue(torch.equal(v, before[k]), k)
+        self.assertTrue(torch.equal(net.cue_pose, new.cue_pose))
+        plain = M.build("rt", 2, tta=True)
+        torch.save({"model": plain.state_dict()}, os.path.join(t, "plain.pt"))
+        net = M.build("rt", 4, tta=True, c32=3, size_cue=True)
+        train.load_encoder(net, os.path.join(t, "plain.pt"))
+        self.assertEqual(net.cue_pose.abs().max().item(), 0.0)
+        # the encoder stage trains the cue's shifts too, at their own rate
+        out = os.path.join(t, "enc-cue")
+        self.run_train(out, "--stage", "encoder", "--size-cue", "--cue-lr-mult", "20", "--steps", "1")
+        ck = torch.load(os.path.join(out, "last.pt"), map_location="cpu", weights_only=False)
+        self.assertEqual([len(g["params"]) for g in ck["optimizer"]["param_groups"]][1:], [2])
+
     def test_residual_blocks_start_as_identity(self):
         import model as M
         torch.manual_seed(1)

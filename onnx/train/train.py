@@ -183,18 +183,18 @@ def save(path, state):
 
 
 # The sub-modules the encoder stage trains and an encoder checkpoint initialises (rt and paper).
-ENCODER_PARTS = ("encoder", "pose", "heat", "res8", "res4")
+ENCODER_PARTS = ("encoder", "pose", "heat", "res8", "res4", "cue_hidden", "cue_pose")
 
 
 def load_encoder(net, path):
-    """Copy the encoder and pose layers of an encoder-stage checkpoint into `net`."""
+    """Copy the encoder and pose layers (with the size cue's shifts) of a checkpoint into `net`."""
     src = torch.load(path, map_location="cpu", weights_only=False)["model"]
     own = net.state_dict()
     mine = [k for k in own if k.split(".")[0] in ENCODER_PARTS]
     keys = [k for k in mine if k in src and src[k].shape == own[k].shape]
     # Residual blocks this net adds to a plain encoder keep their identity initialisation, a
-    # heatmap head its random one.
-    missing = [k for k in mine if k not in keys and not k.startswith(("res", "heat"))]
+    # heatmap head its random one, a size cue its zero shifts.
+    missing = [k for k in mine if k not in keys and not k.startswith(("res", "heat", "cue_"))]
     if missing:
         raise ValueError(f"{path}: no matching {missing[:3]}... for this model's encoder")
     net.load_state_dict({**own, **{k: src[k] for k in keys}})
@@ -241,7 +241,7 @@ def main(argv=None):
     if len(train) < a.batch or len(val) < a.batch:
         raise SystemExit(f"need at least --batch {a.batch} training and validation samples")
     net = M.from_args(vars(a))
-    params = ([q for n in ENCODER_PARTS if hasattr(net, n) for q in getattr(net, n).parameters()]
+    params = ([q for n, q in net.named_parameters() if n.split(".")[0] in ENCODER_PARTS]
               if a.stage == "encoder" else list(net.parameters()))
     mult = getattr(a, "cue_lr_mult", 1.0)
     cue_params = {id(q) for n, q in net.named_parameters() if n.startswith("cue_")}
