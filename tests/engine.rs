@@ -584,9 +584,9 @@ fn native_and_tract_engines_agree_frame_by_frame() {
 #[test]
 fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
     // x1 and x2 ship with LSTMs trained on their own poses (pvhpose-lstm-x{1,2}.onnx); x4
-    // uses the shared pvhpose-lstm.onnx. The bundled engine, a models folder and explicit files must all
-    // smooth each scale with the same file, and the two LSTMs must smooth differently
-    // (else this test could not tell which one ran).
+    // uses the shared pvhpose-lstm.onnx. The bundled engine, a models folder and explicit
+    // files must all smooth each scale with the same file, and the two LSTMs must smooth
+    // differently (else this test could not tell which one ran).
     use pvhpose::engine::Models;
     let onnx = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../onnx");
     let (gen, samples) = clip_frames(7);
