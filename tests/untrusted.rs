@@ -9,7 +9,7 @@
 //! - Rigs: more cameras than the one limit, translations, focal lengths, distortion and
 //!   capture volumes no real rig has.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use prost::Message as _;
@@ -20,11 +20,12 @@ use pvhpose::{bundled, Error, Rig};
 use pvhpose_native::pb;
 use pvhpose_tests::data;
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pvhpose-untrusted-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh folder, removed when the test ends (passed or not).
+fn scratch(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("pvhpose-untrusted-{name}-"))
+        .tempdir()
+        .unwrap()
 }
 
 #[cfg(unix)]
@@ -42,7 +43,8 @@ fn mkfifo(p: &Path) {
 #[test]
 fn writes_never_follow_links_nor_replace_special_files() {
     use std::os::unix::fs::symlink;
-    let d = scratch("writes");
+    let dir = scratch("writes");
+    let d = dir.path();
     let victim = d.join("victim");
     let rig = pvhpose_synth::rigs::preset("ring8").unwrap();
     let poses = vec![[[0.0f32, 0.0, 1.0]; NUM_JOINTS]; 2];
@@ -109,11 +111,12 @@ fn writes_never_follow_links_nor_replace_special_files() {
 #[cfg(unix)]
 #[test]
 fn special_files_as_inputs_are_refused_at_once() {
-    let d = scratch("reads");
+    let dir = scratch("reads");
+    let d = dir.path();
     let fifo = d.join("fifo.json");
     mkfifo(&fifo);
     let t0 = Instant::now();
-    for p in [fifo.as_path(), Path::new("/dev/zero"), d.as_path()] {
+    for p in [fifo.as_path(), Path::new("/dev/zero"), d] {
         let e = calib::load(p, &LoadOptions::default())
             .unwrap_err()
             .to_string();

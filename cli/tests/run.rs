@@ -24,11 +24,12 @@ fn pvhpose(args: &[&str]) -> std::process::Output {
         .expect("run pvhpose")
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pvhpose-run-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh folder, removed when the test ends (passed or not).
+fn tmp(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("pvhpose-run-{name}-"))
+        .tempdir()
+        .unwrap()
 }
 
 fn recording() -> (Generator, Vec<Sample>) {
@@ -118,8 +119,9 @@ fn joints(v: &serde_json::Value) -> Pose {
 #[test]
 fn a_recording_of_mattes_with_faulty_files() {
     let (gen, samples) = recording();
-    let dir = tmp("mattes");
-    write(&gen, &samples, &dir);
+    let scratch = tmp("mattes");
+    let dir = scratch.path();
+    write(&gen, &samples, dir);
     let names = gen.rig().names();
     let m = dir.join("mattes");
     // Camera 2 lost frame 103; camera 5 sent a white placeholder at 105; camera 6 a
@@ -263,14 +265,14 @@ fn a_recording_of_mattes_with_faulty_files() {
         .map(|l| l["frame"].as_u64().unwrap())
         .collect();
     assert_eq!(got, vec![104, 105, 106]);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn a_recording_of_images_with_clean_plates() {
     let (gen, samples) = recording();
-    let dir = tmp("images");
-    write(&gen, &samples, &dir);
+    let scratch = tmp("images");
+    let dir = scratch.path();
+    write(&gen, &samples, dir);
     let out = dir.join("out");
     let res = pvhpose(&[
         "run",
@@ -299,14 +301,14 @@ fn a_recording_of_images_with_clean_plates() {
     }
     println!("images with clean plates: MPJPE {err:.1} mm over 6 frames");
     assert!(err < 100.0, "MPJPE {err:.1} mm");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn bad_command_lines_are_clear_errors_and_write_nothing() {
     let (gen, samples) = recording();
-    let dir = tmp("bad");
-    write(&gen, &samples[..1], &dir);
+    let scratch = tmp("bad");
+    let dir = scratch.path();
+    write(&gen, &samples[..1], dir);
     let rig = dir.join("rig.json");
     let m = dir.join("mattes");
     let out = dir.join("out");
@@ -361,7 +363,6 @@ fn bad_command_lines_are_clear_errors_and_write_nothing() {
         e.contains("usable frames to estimate the background from"),
         "{e}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 fn has_ffmpeg() -> bool {
@@ -387,8 +388,9 @@ fn has_ffmpeg() -> bool {
 #[test]
 fn a_recording_of_videos_through_ffmpeg() {
     let (gen, samples) = recording();
-    let dir = tmp("video");
-    write(&gen, &samples, &dir);
+    let scratch = tmp("video");
+    let dir = scratch.path();
+    write(&gen, &samples, dir);
     let vids = dir.join("videos");
     std::fs::create_dir_all(&vids).unwrap();
     let rig = dir.join("rig.json");
@@ -471,5 +473,4 @@ fn a_recording_of_videos_through_ffmpeg() {
     }
     println!("videos through ffmpeg: MPJPE {err:.1} mm over {FRAMES} frames");
     assert!(err < 100.0, "MPJPE {err:.1} mm");
-    let _ = std::fs::remove_dir_all(&dir);
 }

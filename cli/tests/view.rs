@@ -26,11 +26,12 @@ fn pvhpose(args: &[&str]) -> std::process::Output {
         .expect("run pvhpose")
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pvhpose-view-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh folder, removed when the test ends (passed or not).
+fn tmp(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("pvhpose-view-{name}-"))
+        .tempdir()
+        .unwrap()
 }
 
 fn copy_dir(from: &Path, to: &Path) {
@@ -47,13 +48,13 @@ fn copy_dir(from: &Path, to: &Path) {
 }
 
 /// The bundled demo result, copied and viewed: the page's path.
-fn demo_page(name: &str) -> (PathBuf, PathBuf) {
+fn demo_page(name: &str) -> (tempfile::TempDir, PathBuf) {
     let fixture = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/view-demo");
     let dir = tmp(name);
-    copy_dir(&fixture, &dir);
-    let o = pvhpose(&["view", dir.to_str().unwrap()]);
+    copy_dir(&fixture, dir.path());
+    let o = pvhpose(&["view", dir.path().to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let page = dir.join("view/index.html");
+    let page = dir.path().join("view/index.html");
     assert!(page.is_file());
     (dir, page)
 }
@@ -92,14 +93,13 @@ fn browse(chrome: &Path, url: &str, extra: &[&str]) -> (String, String) {
             "--enable-logging=stderr",
             "--v=0",
             &format!("--window-size={WIDTH},{HEIGHT}"),
-            &format!("--user-data-dir={}", profile.display()),
+            &format!("--user-data-dir={}", profile.path().display()),
         ])
         .args(extra)
         .arg(url)
         .stdin(Stdio::null())
         .output()
         .expect("run chromium");
-    let _ = std::fs::remove_dir_all(&profile);
     (
         String::from_utf8_lossy(&o.stdout).into_owned(),
         String::from_utf8_lossy(&o.stderr).into_owned(),
@@ -163,7 +163,8 @@ fn tag<'a>(dom: &'a str, id: &str) -> &'a str {
 }
 
 fn screenshot(chrome: &Path, page: &Path, query: &str, name: &str) -> image::RgbImage {
-    let png = tmp(name).join("shot.png");
+    let shot = tmp(name);
+    let png = shot.path().join("shot.png");
     let url = format!("file://{}?probe=1&{query}", page.display());
     let (_, log) = browse(
         chrome,
@@ -250,6 +251,7 @@ fn track_colour(probe: &Value) -> [u8; 3] {
 fn the_skeleton_is_drawn_where_the_pages_camera_projects_the_joints_and_scrubbing_moves_it() {
     let Some(chrome) = chromium() else { return };
     let (dir, page) = demo_page("skeleton");
+    let dir = dir.path();
     let mut seen = Vec::new();
     for (index, name) in [(2usize, "a"), (18, "b")] {
         // Both pages framed on frame 10's person, so that the view is the same.
@@ -266,7 +268,7 @@ fn the_skeleton_is_drawn_where_the_pages_camera_projects_the_joints_and_scrubbin
             "{differing} pixels differ from the background"
         );
         let colour = track_colour(&p);
-        let joints = joints_of(&dir, index);
+        let joints = joints_of(dir, index);
         let at: Vec<(f64, f64)> = joints.iter().map(|&j| project(&p, j)).collect();
         let hits = at
             .iter()
@@ -342,6 +344,7 @@ fn a_cameras_panel_shows_its_matte_at_that_frame() {
 #[test]
 fn serve_gives_the_page_and_refuses_paths_outside_the_folder() {
     let (dir, _) = demo_page("serve");
+    let dir = dir.path();
     let mut child = Command::new(env!("CARGO_BIN_EXE_pvhpose"))
         .args(["view", dir.to_str().unwrap(), "--serve", "--port", "0"])
         .stdout(Stdio::piped())
@@ -392,11 +395,12 @@ fn serve_gives_the_page_and_refuses_paths_outside_the_folder() {
 #[test]
 fn bad_scenes_are_refused_with_what_was_expected() {
     let empty = tmp("empty");
-    let o = pvhpose(&["view", empty.to_str().unwrap()]);
+    let o = pvhpose(&["view", empty.path().to_str().unwrap()]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("no scene.json"));
     // A mesh path that leaves the folder.
     let (dir, _) = demo_page("bad-mesh");
+    let dir = dir.path();
     let text = std::fs::read_to_string(dir.join("scene.json")).unwrap();
     let bad = text.replace("meshes/frame000019", "../../frame000019");
     std::fs::write(dir.join("scene.json"), bad).unwrap();
@@ -408,6 +412,7 @@ fn bad_scenes_are_refused_with_what_was_expected() {
     );
     // A frame line that is not one.
     let (dir, _) = demo_page("bad-line");
+    let dir = dir.path();
     let mut f = std::fs::OpenOptions::new()
         .append(true)
         .open(dir.join("people.jsonl"))
@@ -434,7 +439,8 @@ fn bad_scenes_are_refused_with_what_was_expected() {
 fn ten_thousand_frames_of_four_people_load_and_play() {
     let Some(chrome) = chromium() else { return };
     let fixture = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/view-demo");
-    let dir = tmp("large");
+    let scratch = tmp("large");
+    let dir = scratch.path();
     let mut scene: Value =
         serde_json::from_str(&std::fs::read_to_string(fixture.join("scene.json")).unwrap())
             .unwrap();

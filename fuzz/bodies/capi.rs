@@ -26,12 +26,14 @@ static HELD: Mutex<Option<Held>> = Mutex::new(None);
 /// x1 under the sanitizer made it a run a second.
 const TINY_X1: &[u8] = include_bytes!("../corpus/model/tiny-x1.onnx");
 
-/// A folder of this process's own holding `pvhpose-x1.onnx` (the tiny model).
-fn tiny_model_dir() -> CString {
+/// A folder of this process's own holding `pvhpose-x1.onnx` (the tiny model), removed by
+/// the caller once the engine has read it.
+fn tiny_model_dir() -> (std::path::PathBuf, CString) {
     let dir = std::env::temp_dir().join(format!("pvhpose-fuzz-capi-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a temporary folder");
     std::fs::write(dir.join("pvhpose-x1.onnx"), TINY_X1).expect("the tiny model written");
-    CString::new(dir.to_string_lossy().into_owned()).expect("no NUL in a temporary path")
+    let c = CString::new(dir.to_string_lossy().into_owned()).expect("no NUL in a temporary path");
+    (dir, c)
 }
 
 fn ring_camera(k: usize, name: &CString) -> pvh_camera_params {
@@ -91,9 +93,11 @@ fn held() -> std::sync::MutexGuard<'static, Option<Held>> {
             pvh_engine_options_set_pvh_threads(opts, 1);
             // Smoothing off: the folder holds no LSTM.
             pvh_engine_options_set_smoothing(opts, false);
-            let dir = tiny_model_dir();
-            pvh_engine_options_set_model_dir(opts, dir.as_ptr());
+            let (dir, c_dir) = tiny_model_dir();
+            pvh_engine_options_set_model_dir(opts, c_dir.as_ptr());
             let s = pvh_engine_new(rig, opts, &mut engine);
+            // The engine holds the model in memory from here on.
+            let _ = std::fs::remove_dir_all(&dir);
             assert_eq!(s, pvh_status::PVH_STATUS_OK, "{}", last_error());
             pvh_engine_options_free(opts);
         }

@@ -339,11 +339,12 @@ mod tests {
     use super::*;
     use std::os::unix::fs::symlink;
 
-    fn scratch(name: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("pvhpose-files-{name}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
+    /// A fresh folder, removed when the test ends (passed or not).
+    fn scratch(name: &str) -> tempfile::TempDir {
+        tempfile::Builder::new()
+            .prefix(&format!("pvhpose-files-{name}-"))
+            .tempdir()
+            .unwrap()
     }
 
     fn mkfifo(p: &Path) {
@@ -361,12 +362,13 @@ mod tests {
 
     #[test]
     fn a_fifo_is_refused_at_once_not_waited_on() {
-        let d = scratch("fifo");
+        let dir = scratch("fifo");
+        let d = dir.path();
         let f = d.join("calib.json");
         mkfifo(&f);
         let e = read(&f, Limit::Calibration).unwrap_err().to_string();
         assert!(e.contains("a FIFO; expected a regular file"), "{e}");
-        let e = read(&d, Limit::Calibration).unwrap_err().to_string();
+        let e = read(d, Limit::Calibration).unwrap_err().to_string();
         assert!(e.contains("folder"), "{e}");
     }
 
@@ -374,7 +376,8 @@ mod tests {
     fn dev_zero_stops_at_the_cap() {
         let e = read("/dev/zero", Limit::Calibration).unwrap_err();
         assert!(e.to_string().contains("character device"), "{e}");
-        let d = scratch("cap");
+        let dir = scratch("cap");
+        let d = dir.path();
         let f = d.join("big.json");
         std::fs::write(&f, vec![b' '; (Limit::Calibration.bytes() + 1) as usize]).unwrap();
         let e = read(&f, Limit::Calibration).unwrap_err();
@@ -390,7 +393,8 @@ mod tests {
 
     #[test]
     fn a_planted_link_at_the_temporary_name_is_not_followed() {
-        let d = scratch("plant");
+        let dir = scratch("plant");
+        let d = dir.path();
         let victim = d.join("victim");
         std::fs::write(&victim, b"precious").unwrap();
         // Every name a predictable writer might use.
@@ -409,7 +413,7 @@ mod tests {
         write(d.join("out.ply"), b"second").unwrap();
         assert_eq!(std::fs::read(d.join("out.ply")).unwrap(), b"second");
         // No temporary left behind.
-        let left: Vec<_> = std::fs::read_dir(&d)
+        let left: Vec<_> = std::fs::read_dir(d)
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .filter(|n| n.ends_with(".tmp") && n.starts_with(".out.ply.") && n != ".out.ply.tmp")
@@ -419,19 +423,15 @@ mod tests {
 
     #[test]
     fn links_devices_folders_and_fifos_are_not_replaced() {
-        let d = scratch("special");
+        let dir = scratch("special");
+        let d = dir.path();
         let victim = d.join("victim");
         std::fs::write(&victim, b"precious").unwrap();
         let link = d.join("link.ply");
         symlink(&victim, &link).unwrap();
         let fifo = d.join("fifo.ply");
         mkfifo(&fifo);
-        for target in [
-            link.as_path(),
-            fifo.as_path(),
-            d.as_path(),
-            Path::new("/dev/null"),
-        ] {
+        for target in [link.as_path(), fifo.as_path(), d, Path::new("/dev/null")] {
             let e = write(target, b"x").unwrap_err().to_string();
             assert!(e.contains("pvhpose writes only to a new path"), "{e}");
         }
@@ -455,7 +455,8 @@ mod tests {
 
     #[test]
     fn create_dir_makes_one_level_only() {
-        let d = scratch("mkdir");
+        let dir = scratch("mkdir");
+        let d = dir.path();
         create_dir(d.join("out")).unwrap();
         create_dir(d.join("out")).unwrap();
         let e = create_dir(d.join("a/b")).unwrap_err().to_string();
