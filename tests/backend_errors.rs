@@ -264,18 +264,16 @@ fn size_cue_metadata_must_fit_the_graph() {
     let info = ModelInfo::from_bytes(&toy, "toy").unwrap();
     assert!(info.size_cue());
     assert_eq!(info.input().shape(), &[1, 2, 32, 32, 32]);
-    // The shipped x1 and x2 read the cue (round 5); x4 does not (round 4).
-    let x1 = ModelInfo::from_bytes(x1(), "x1").unwrap();
-    assert!(x1.size_cue());
-    assert_eq!(x1.input().shape(), &[1, 2, 32, 32, 32]);
-    let x2 = bundled::autoencoder(2).expect("x2 is shipped").bytes;
-    let x2 = ModelInfo::from_bytes(x2, "x2").unwrap();
-    assert!(x2.size_cue());
-    assert_eq!(x2.input().shape(), &[1, 2, 32, 32, 32]);
-    let x4 = bundled::autoencoder(4).expect("x4 is shipped").bytes;
-    let x4 = ModelInfo::from_bytes(x4, "x4").unwrap();
-    assert!(!x4.size_cue());
-    assert_eq!(x4.input().shape(), &[1, 1, 32, 32, 32]);
+    // Every shipped autoencoder reads the cue (round 5); the tiny fuzz model, which does
+    // not, keeps the one-channel path tested (tests/untrusted.rs, the capi fuzz body).
+    for scale in [1, 2, 4] {
+        let bytes = bundled::autoencoder(scale)
+            .expect("every scale is shipped")
+            .bytes;
+        let info = ModelInfo::from_bytes(bytes, "shipped").unwrap();
+        assert!(info.size_cue(), "x{scale}");
+        assert_eq!(info.input().shape(), &[1, 2, 32, 32, 32], "x{scale}");
+    }
     // A cue this library does not know.
     let bad = patch_prop(&toy, "pvhpose.size_cue", "ln_box_factor", "ln_box_height");
     let p = invalid_model(load_err(&bad, "toy cue"), "toy cue");

@@ -583,10 +583,10 @@ fn native_and_tract_engines_agree_frame_by_frame() {
 
 #[test]
 fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
-    // x1 and x2 ship with LSTMs trained on their own poses (pvhpose-lstm-x{1,2}.onnx); x4
-    // uses the shared pvhpose-lstm.onnx. The bundled engine, a models folder and explicit
-    // files must all smooth each scale with the same file, and the two LSTMs must smooth
-    // differently (else this test could not tell which one ran).
+    // Each scale ships with an LSTM trained on its own poses (pvhpose-lstm-x{1,2,4}.onnx);
+    // a folder without one falls back to the shared pvhpose-lstm.onnx. The bundled engine, a
+    // models folder and explicit files must all smooth each scale with the same file, and the
+    // two LSTMs must smooth differently (else this test could not tell which one ran).
     use pvhpose::engine::Models;
     let onnx = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../onnx");
     let (gen, samples) = clip_frames(7);
@@ -617,7 +617,7 @@ fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
             .map(|(p, q)| mpjpe_mm(p, q))
             .fold(0.0, f64::max)
     };
-    for scale in [1, 2] {
+    for scale in [1, 2, 4] {
         let file = format!("pvhpose-lstm-x{scale}.onnx");
         assert_eq!(Models::lstm_in(&onnx, scale as u32), onnx.join(&file));
         let own = smoothed(scale, files(scale, &file));
@@ -643,10 +643,21 @@ fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
             "the folder's x{scale} did not use its own LSTM"
         );
     }
-    // x4 has none of its own: the shared file, bundled and from a folder.
-    assert_eq!(Models::lstm_in(&onnx, 4), onnx.join("pvhpose-lstm.onnx"));
-    let x4 = pvhpose::bundled::lstm_for(4).expect("an LSTM is shipped");
-    assert_eq!(x4.file, "pvhpose-lstm.onnx");
+    // A folder with x1 and the shared LSTM only: x1 is smoothed by the shared one.
+    let bare = tempfile::tempdir().unwrap();
+    for f in ["pvhpose-x1.onnx", "pvhpose-lstm.onnx"] {
+        std::fs::copy(onnx.join(f), bare.path().join(f)).unwrap();
+    }
+    assert_eq!(
+        Models::lstm_in(bare.path(), 1),
+        bare.path().join("pvhpose-lstm.onnx")
+    );
+    let fallback = smoothed(1, Models::Dir(bare.path().to_path_buf()));
+    let shared = smoothed(1, files(1, "pvhpose-lstm.onnx"));
+    assert!(
+        worst(&fallback, &shared) < 1e-6,
+        "a folder without x1's own LSTM did not use the shared one"
+    );
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //! executor and through onnxruntime.
 //!
 //! Golden pairs live in `tests/data/models/golden-<model>/` (`x1`, `x2`, `x4`, `lstm`,
-//! `lstm-x1`: [`Bundled::tag`]), written
+//! `lstm-x1`, `lstm-x2`, `lstm-x4`: [`Bundled::tag`]), written
 //! by `onnx/train/export.py` and `onnx/train/lstm.py` from PyTorch: `sampleK_input.npy`,
 //! `sampleK_pose.npy`, `sampleK_volume.npy` for an autoencoder, `sampleK_poses.npy` and
 //! `sampleK_pose.npy` for the LSTM. Every golden folder is checked, and every shipped model

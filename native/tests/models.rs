@@ -109,6 +109,7 @@ fn every_kernel_runs_the_shipped_networks_as_the_portable_one_does() {
         "pvhpose-lstm.onnx",
         "pvhpose-lstm-x1.onnx",
         "pvhpose-lstm-x2.onnx",
+        "pvhpose-lstm-x4.onnx",
     ] {
         let m = model(file);
         let want = run(&m, Isa::Portable);
@@ -134,15 +135,16 @@ fn every_kernel_runs_the_shipped_networks_as_the_portable_one_does() {
 fn multiply_adds_are_those_onnx_shape_inference_counts() {
     // onnx/train/macs.py over the shipped graphs (Conv and Gemm; onnx/README.md), and the
     // LSTM's by hand: 5 steps x (512 x (78 + 128) + 512 x (128 + 128)) + its 128 -> 78 Gemm.
-    // x1 and x2 read the size cue: two Gemms from its one value, 1 -> 512 and 1 -> 78.
+    // Each reads the size cue: two Gemms from its one value, 1 -> 512 and 1 -> 78.
     let lstm = 5 * (512 * (78 + 128) + 512 * (128 + 128)) + 128 * 78;
     let cases = [
         ("pvhpose-x1.onnx", 459_515_904u64 + 512 + 78),
         ("pvhpose-x2.onnx", 498_444_288 + 512 + 78),
-        ("pvhpose-x4.onnx", 488_712_192),
+        ("pvhpose-x4.onnx", 488_712_192 + 512 + 78),
         ("pvhpose-lstm.onnx", lstm),
         ("pvhpose-lstm-x1.onnx", lstm),
         ("pvhpose-lstm-x2.onnx", lstm),
+        ("pvhpose-lstm-x4.onnx", lstm),
     ];
     for (file, want) in cases {
         let m = model(file);

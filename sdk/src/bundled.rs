@@ -60,14 +60,16 @@ macro_rules! bundle {
 }
 
 /// Every shipped network: the autoencoders by scale, then the LSTMs. An LSTM learns the
-/// errors of the poses it was trained on, so a network trained apart from the others ships
-/// with its own (`pvhpose-lstm-x{scale}.onnx`); the rest share `pvhpose-lstm.onnx`.
+/// errors of the poses it was trained on, so each scale ships with its own
+/// (`pvhpose-lstm-x{scale}.onnx`); `pvhpose-lstm.onnx` is the shared one, kept for a
+/// build or folder that has no scale's own.
 pub const ALL: &[Bundled] = &[
     bundle!("pvhpose-x1.onnx", Some(1), None),
     bundle!("pvhpose-x2.onnx", Some(2), None),
     bundle!("pvhpose-x4.onnx", Some(4), None),
     bundle!("pvhpose-lstm-x1.onnx", None, Some(1)),
     bundle!("pvhpose-lstm-x2.onnx", None, Some(2)),
+    bundle!("pvhpose-lstm-x4.onnx", None, Some(4)),
     bundle!("pvhpose-lstm.onnx", None, None),
 ];
 
