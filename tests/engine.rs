@@ -642,22 +642,23 @@ fn each_scale_is_smoothed_by_its_own_lstm_where_it_has_one() {
             worst(&dir, &own) < 1e-6,
             "the folder's x{scale} did not use its own LSTM"
         );
+        if scale == 1 {
+            // A folder with x1 and the shared LSTM only: x1 is smoothed by the shared one.
+            let bare = tempfile::tempdir().unwrap();
+            for f in ["pvhpose-x1.onnx", "pvhpose-lstm.onnx"] {
+                std::fs::copy(onnx.join(f), bare.path().join(f)).unwrap();
+            }
+            assert_eq!(
+                Models::lstm_in(bare.path(), 1),
+                bare.path().join("pvhpose-lstm.onnx")
+            );
+            let fallback = smoothed(1, Models::Dir(bare.path().to_path_buf()));
+            assert!(
+                worst(&fallback, &shared) < 1e-6,
+                "a folder without x1's own LSTM did not use the shared one"
+            );
+        }
     }
-    // A folder with x1 and the shared LSTM only: x1 is smoothed by the shared one.
-    let bare = tempfile::tempdir().unwrap();
-    for f in ["pvhpose-x1.onnx", "pvhpose-lstm.onnx"] {
-        std::fs::copy(onnx.join(f), bare.path().join(f)).unwrap();
-    }
-    assert_eq!(
-        Models::lstm_in(bare.path(), 1),
-        bare.path().join("pvhpose-lstm.onnx")
-    );
-    let fallback = smoothed(1, Models::Dir(bare.path().to_path_buf()));
-    let shared = smoothed(1, files(1, "pvhpose-lstm.onnx"));
-    assert!(
-        worst(&fallback, &shared) < 1e-6,
-        "a folder without x1's own LSTM did not use the shared one"
-    );
 }
 
 #[test]
