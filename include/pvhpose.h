@@ -409,6 +409,13 @@ pvh_status pvh_engine_options_set_keep_facing(struct pvh_engine_options *options
 // `options` is NULL or live settings used by no other thread now.
 pvh_status pvh_engine_options_set_zoom(struct pvh_engine_options *options, bool zoom);
 
+// Whether a person whose trunk tilts far from upright (bent over, lying) is read a second
+// time on a box turned upright along it (on by default); off, every person is read once.
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_upright(struct pvh_engine_options *options, bool upright);
+
 // Most people processed per frame, largest first (1 to 64).
 //
 // # Safety

@@ -739,3 +739,101 @@ fn the_size_cue_reaches_the_network_on_every_backend() {
         );
     }
 }
+
+/// Angle of `pose`'s trunk (pelvis to neck) from the world's z (ring8's up), degrees.
+fn trunk_tilt_deg(pose: &Pose) -> f64 {
+    let d: Vec<f64> = (0..3).map(|k| (pose[3][k] - pose[0][k]) as f64).collect();
+    let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    (d[2] / n).clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+/// A person bent over or lying (the data engine's augmented poses of the held-out clips)
+/// is read a second time on a box turned upright, and that reading is closer to the
+/// truth than the first; a person standing is read once, and exactly as with the turn off.
+#[test]
+fn a_tilted_person_is_read_again_upright_and_closer() {
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        scene: pvhpose_synth::sample::Scene {
+            augment: true,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 21, cfg).unwrap();
+    let samples = dataset::make_range(&gen, 0..48, true).unwrap();
+    let engine = |upright: bool| {
+        let o = EngineOptions {
+            scale: 1,
+            smoothing: false,
+            upright: pvhpose::upright::UprightOptions {
+                enabled: upright,
+                ..Default::default()
+            },
+            ..EngineOptions::default()
+        };
+        Engine::new(gen.rig(), o).unwrap()
+    };
+    let (mut on, mut off) = (engine(true), engine(false));
+    let (mut tilted, mut standing) = (Vec::new(), 0);
+    for s in &samples {
+        let tilt = trunk_tilt_deg(&s.joints_world);
+        if (15.0..60.0).contains(&tilt) {
+            continue;
+        }
+        let v = views(&gen, s);
+        let pelvis = Point3::new(
+            s.joints_world[0][0] as f64,
+            s.joints_world[0][1] as f64,
+            s.joints_world[0][2] as f64,
+        );
+        // Independent frames: no track carries over.
+        on.reset();
+        off.reset();
+        on.process(&Frame::new(&v)).unwrap();
+        off.process(&Frame::new(&v)).unwrap();
+        let (Some(a), Some(b)) = (on.person_at(&pelvis), off.person_at(&pelvis)) else {
+            continue;
+        };
+        assert!(!b.turned_upright);
+        if tilt < 15.0 && trunk_tilt_deg(&b.joints_raw) < 35.0 {
+            assert!(!a.turned_upright, "a standing person is read once");
+            assert_eq!(a.joints_raw, b.joints_raw);
+            assert_eq!(a.volume(), b.volume());
+            standing += 1;
+        } else if tilt >= 60.0 {
+            tilted.push((
+                a.turned_upright,
+                mpjpe_mm(&a.joints_raw, &s.joints_world),
+                mpjpe_mm(&b.joints_raw, &s.joints_world),
+            ));
+            // The volume is the first reading's either way.
+            assert_eq!(a.volume(), b.volume());
+        }
+    }
+    let n = tilted.len() as f64;
+    let turned = tilted.iter().filter(|t| t.0).count();
+    let (e_on, e_off) = (
+        tilted.iter().map(|t| t.1).sum::<f64>() / n,
+        tilted.iter().map(|t| t.2).sum::<f64>() / n,
+    );
+    println!(
+        "{} tilted frames ({turned} read again): {e_on:.1} mm against {e_off:.1} read once; \
+         {standing} standing frames read once",
+        tilted.len()
+    );
+    assert!(
+        tilted.len() >= 5 && standing >= 5,
+        "the run holds both kinds"
+    );
+    assert!(
+        turned * 10 >= tilted.len() * 8,
+        "most lying people are read again"
+    );
+    assert!(
+        e_on < e_off - 20.0,
+        "{e_on:.1} mm upright against {e_off:.1}"
+    );
+}

@@ -262,8 +262,10 @@ fn agrees_with_evaluate_py_on_the_same_held_out_frames() {
         models: models(),
         // The native PVH from the engine's own mattes: at x1 it is the engine's input.
         native_scale: None,
-        // evaluate.py reads each frame alone: the network's own labelling.
+        // evaluate.py reads each frame alone, once: the network's own labelling, on the
+        // box as located.
         keep_facing: false,
+        upright: false,
         ..EvalConfig::model_card(Split::TestUnseen, 1)
     };
     let report = eval::run(&cfg, &mut |_, _| {}).expect("eval runs");

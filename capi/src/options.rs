@@ -264,6 +264,25 @@ pub unsafe extern "C" fn pvh_engine_options_set_zoom(
     }
 }
 
+/// Whether a person whose trunk tilts far from upright (bent over, lying) is read a second
+/// time on a box turned upright along it (on by default); off, every person is read once.
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_upright(
+    options: *mut pvh_engine_options,
+    upright: bool,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.upright.enabled = upright;
+            Ok(())
+        })
+    }
+}
+
 /// Most people processed per frame, largest first (1 to 64).
 ///
 /// # Safety
@@ -434,6 +453,7 @@ mod tests {
                 (pvh_engine_options_set_tolerate(o, 2), "tolerate"),
                 (pvh_engine_options_set_keep_facing(o, true), "keep_facing"),
                 (pvh_engine_options_set_zoom(o, false), "zoom"),
+                (pvh_engine_options_set_upright(o, false), "upright"),
             ] {
                 assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
             }
@@ -443,6 +463,7 @@ mod tests {
             assert_eq!((*o).options.full_search_every, 3);
             assert!((*o).options.keep_facing);
             assert!(!(*o).options.zoom.enabled);
+            assert!(!(*o).options.upright.enabled);
             assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
             pvh_engine_options_set_tolerate(o, 0);
             assert_eq!((*o).options.combine, sdk::Combine::Product);

@@ -164,6 +164,8 @@ pub struct EvalConfig {
     pub keep_facing: bool,
     /// A small person's box shrinks to their size ([`EngineOptions::zoom`]).
     pub zoom: bool,
+    /// A tilted person is read again turned upright ([`EngineOptions::upright`]).
+    pub upright: bool,
     /// Which backend runs the networks.
     pub backend: BackendKind,
     /// Threads for the data engine, the PVH and the networks.
@@ -200,6 +202,7 @@ impl EvalConfig {
             fps: 30.0,
             keep_facing: false,
             zoom: true,
+            upright: true,
             backend: BackendKind::default(),
             threads: 2,
             scene: None,
@@ -366,6 +369,9 @@ pub struct Row {
     /// MPJPE (26 joints, raw) if every frame took the better of its labelling and the
     /// swapped one, mm.
     pub mpjpe_best_labelling_mm: f64,
+    /// Share of found frames whose raw pose is the second reading, turned upright
+    /// ([`pvhpose::Person::turned_upright`]).
+    pub upright_share: f64,
     /// Share of found frames whose raw error exceeds 200 mm.
     pub share_over_200mm: f64,
     /// With the LSTM.
@@ -434,6 +440,8 @@ pub struct Report {
     pub keep_facing: bool,
     /// Whether small people's boxes shrank to their size ([`EvalConfig::zoom`]).
     pub zoom: bool,
+    /// Whether tilted people were read again upright ([`EvalConfig::upright`]).
+    pub upright: bool,
     /// Frames per split.
     pub frames: usize,
     /// The splits.
@@ -546,6 +554,7 @@ struct RowState {
     native_iou_tri: f64,
     lr_swapped: usize,
     best_labelling: f64,
+    upright: usize,
     secs: f64,
     truth: Vec<f32>,
     tri: Vec<f32>,
@@ -633,6 +642,7 @@ impl RowState {
             native_iou_net: nan_if_empty(self.native_iou_net / vn),
             native_iou_tricubic: nan_if_empty(self.native_iou_tri / vn),
             lr_swapped_share: self.lr_swapped as f64 / self.raw.n.max(1) as f64,
+            upright_share: self.upright as f64 / self.raw.n.max(1) as f64,
             mpjpe_best_labelling_mm: self.best_labelling / self.raw.n.max(1) as f64 * 1000.0,
             share_over_200mm: over(&self.per_frame, 200.0),
             share_over_200mm_lstm: lstm(over(&self.per_frame_lstm, 200.0)),
@@ -756,6 +766,7 @@ fn process_frame(
     );
     row.lr_swapped += usize::from(swapped < raw.mpjpe);
     row.best_labelling += swapped.min(raw.mpjpe);
+    row.upright += usize::from(person.turned_upright);
     row.per_frame.push(Some(round2(raw.mpjpe * 1000.0)));
     let act = row.actions.entry(ctx.action.to_string()).or_default();
     act.raw.add(&raw);
@@ -880,6 +891,10 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                             enabled: cfg.zoom,
                             ..Default::default()
                         },
+                        upright: pvhpose::upright::UprightOptions {
+                            enabled: cfg.upright,
+                            ..Default::default()
+                        },
                         threads: cfg.threads,
                         locate: pvhpose::locate::LocateOptions {
                             box_edge: edge,
@@ -916,6 +931,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                     native_iou_tri: 0.0,
                     lr_swapped: 0,
                     best_labelling: 0.0,
+                    upright: 0,
                     secs: 0.0,
                     truth: Vec::new(),
                     tri: Vec::new(),
@@ -1041,6 +1057,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         native_matte_scale: native_scale.unwrap_or(matte_scale),
         keep_facing: cfg.keep_facing,
         zoom: cfg.zoom,
+        upright: cfg.upright,
         frames: cfg.frames,
         splits: infos,
         rows,
@@ -1183,7 +1200,7 @@ pub fn markdown(r: &Report) -> String {
         })
         .collect();
     o += &format!(
-        "{} on {}: {} frames of {}; faults {}; models {} ({} backend); motion {}; {}; {}.\n\n",
+        "{} on {}: {} frames of {}; faults {}; models {} ({} backend); motion {}; {}; {}; {}.\n\n",
         r.tool,
         r.rig,
         r.frames,
@@ -1201,6 +1218,11 @@ pub fn markdown(r: &Report) -> String {
             "small people's boxes shrink to their size"
         } else {
             "every box at the model's edge"
+        },
+        if r.upright {
+            "tilted people read again upright"
+        } else {
+            "every person read once"
         }
     );
     o += "MPJPE: mean per-joint position error, mm (26 joints; H36M-17: the Human3.6M 17-joint \
@@ -1265,16 +1287,16 @@ pub fn markdown(r: &Report) -> String {
          {film} with the same faults, built at the output resolution on the same box: the \
          paper's Table 4 reference), MSE x 1e-3 and IoU; and left/right: the share of found \
          frames closer to the truth with the left and right labels swapped, the MPJPE if every \
-         frame took the better labelling, and the share of frames above 200 mm (raw, + \
-         LSTM):\n\n"
+         frame took the better labelling, the share of frames above 200 mm (raw, + \
+         LSTM), and the share read a second time turned upright:\n\n"
     );
     o += "| model | split | boxes | \
           native vs body MSE | IoU | net vs native MSE | tricubic vs native | ratio | IoU net | \
-          tricubic | L/R swapped | best-labelling MPJPE | > 200 mm | + LSTM |\n\
-          |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          tricubic | L/R swapped | best-labelling MPJPE | > 200 mm | + LSTM | upright |\n\
+          |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for x in &r.rows {
         o += &format!(
-            "| x{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| x{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             x.scale,
             x.data,
             x.boxes.name(),
@@ -1289,6 +1311,7 @@ pub fn markdown(r: &Report) -> String {
             fmt1(Some(x.mpjpe_best_labelling_mm)),
             pct(Some(x.share_over_200mm)),
             pct(x.share_over_200mm_lstm),
+            pct(Some(x.upright_share)),
         );
     }
     for s in &r.splits {

@@ -70,6 +70,10 @@ pub struct EvalArgs {
     /// box has the model's edge (off).
     #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
     zoom: bool,
+    /// A person whose trunk tilts far from upright is read again on a box turned upright
+    /// along it (on, the engine's default), or every person is read once (off).
+    #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
+    upright: bool,
     /// Network backend: native, tract or ort (for a trial model with ops the native
     /// executor does not run); default: the engine's for this CPU.
     #[arg(long, value_enum)]
@@ -127,6 +131,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         fps: a.fps,
         keep_facing: a.keep_facing,
         zoom: a.zoom,
+        upright: a.upright,
         backend: match a.backend {
             Some(b) => b.runnable()?,
             None => pvhpose::BackendKind::default(),

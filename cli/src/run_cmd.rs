@@ -95,6 +95,10 @@ pub struct RunArgs {
     /// to their size, so that the network sees them at an adult's).
     #[arg(long)]
     no_zoom: bool,
+    /// Read every person once (by default a person whose trunk tilts far from upright is
+    /// read again on a box turned upright along it).
+    #[arg(long)]
+    no_upright: bool,
     /// Also write each person's volume as a PLY mesh every N frames (`every:N`).
     #[arg(long, value_parser = parse_every)]
     mesh: Option<u64>,
@@ -308,6 +312,10 @@ pub fn run(a: RunArgs) -> CliResult {
         keep_facing: a.keep_facing,
         zoom: pvhpose::zoom::ZoomOptions {
             enabled: !a.no_zoom,
+            ..Default::default()
+        },
+        upright: pvhpose::upright::UprightOptions {
+            enabled: !a.no_upright,
             ..Default::default()
         },
         combine: a.combine,

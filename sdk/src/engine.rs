@@ -44,6 +44,7 @@ use crate::pvh::Combine;
 use crate::rig::Rig;
 use crate::skeleton::{Pose, NUM_JOINTS};
 use crate::track::{Tracker, HISTORY};
+use crate::upright::UprightOptions;
 use crate::workers::Workers;
 use crate::zoom::{HullSize, ZoomOptions};
 
@@ -126,6 +127,9 @@ pub struct EngineOptions {
     pub background: BackgroundOptions,
     /// A small person's box shrinks to their size ([`crate::zoom`]); on by default.
     pub zoom: ZoomOptions,
+    /// A person whose trunk tilts far from upright is read a second time on a box
+    /// turned upright along it ([`crate::upright`]); on by default.
+    pub upright: UprightOptions,
 }
 
 impl Default for EngineOptions {
@@ -145,6 +149,7 @@ impl Default for EngineOptions {
             track_radius: 0.5,
             background: BackgroundOptions::default(),
             zoom: ZoomOptions::default(),
+            upright: UprightOptions::default(),
         }
     }
 }
@@ -223,6 +228,9 @@ pub struct Person {
     pub grid: Grid,
     /// The volume's grid: the same box at (32 x scale)^3.
     pub volume_grid: Grid,
+    /// Whether [`Person::joints_raw`] is the second reading, on [`Person::grid`] turned
+    /// upright along the first reading's trunk ([`EngineOptions::upright`]).
+    pub turned_upright: bool,
     input: Vec<f32>,
     volume: Vec<f32>,
 }
@@ -310,6 +318,9 @@ pub struct Engine {
     clock: StageClock,
     subtractor: BackgroundSubtractor,
     bg_mattes: Vec<Vec<f32>>,
+    /// The second reading's input and volume ([`crate::upright`]); its volume is dropped.
+    turned_input: Vec<f32>,
+    turned_volume: Vec<f32>,
 }
 
 impl Engine {
@@ -347,6 +358,7 @@ impl Engine {
             ));
         }
         o.zoom.check()?;
+        o.upright.check()?;
         let (net, lstm) = load_models(o)?;
         let info = net.info().clone();
         info.expect_autoencoder(o.scale as u32, INPUT_RES, o.locate.box_edge as f32)?;
@@ -386,12 +398,14 @@ impl Engine {
                     joint_quality: [0.0; NUM_JOINTS],
                     grid: unused,
                     volume_grid: unused.with_res(out_res)?,
+                    turned_upright: false,
                     // the PVH, then the size cue's channel when the model reads one
                     input: vec![0.0; info.input().len()],
                     volume: vec![0.0; out_res.pow(3)],
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        let info_input_len = info.input().len();
         let bg_mattes = rig
             .cameras()
             .iter()
@@ -417,6 +431,8 @@ impl Engine {
             clock: StageClock::new(),
             subtractor: BackgroundSubtractor::new(o.background.clone())?,
             bg_mattes,
+            turned_input: vec![0.0; info_input_len],
+            turned_volume: vec![0.0; out_res.pow(3)],
             opts: options,
         })
     }
@@ -641,17 +657,31 @@ impl Engine {
             .front
             .person_input(self.centers[p], size, mattes, &self.opts.zoom, pvh)?;
         let zoom = grid.edge() / self.front.box_edge();
-        cue.fill(crate::model::size_cue(grid.edge(), self.front.box_edge()));
+        let cue_value = crate::model::size_cue(grid.edge(), self.front.box_edge());
+        cue.fill(cue_value);
         self.clock.lap(Stage::Pvh);
         self.net.run(
             &person.input,
             &mut [&mut self.pose_out[..], &mut person.volume[..]],
         )?;
-        for (j, out) in person.joints_raw.iter_mut().enumerate() {
-            let q = &self.pose_out[3 * j..3 * j + 3];
-            let local = Point3::new(q[0] as f64, q[1] as f64, q[2] as f64) * self.pose_scale * zoom;
-            let w = grid.grid_to_world(&local);
-            *out = [w.x as f32, w.y as f32, w.z as f32];
+        let unit = self.pose_scale * zoom;
+        pose_to_world(&self.pose_out, &grid, unit, &mut person.joints_raw);
+        person.turned_upright = false;
+        if let Some(turned) = self.opts.upright.turned(&grid, &person.joints_raw) {
+            let (pvh, turned_cue) = self
+                .turned_input
+                .split_at_mut_checked(INPUT_RES.pow(3))
+                .ok_or_else(|| Error::InvalidGrid("the network reads less than a PVH".into()))?;
+            self.clock.lap(Stage::Network);
+            self.front.build_input(&turned, mattes, pvh)?;
+            turned_cue.fill(cue_value);
+            self.clock.lap(Stage::Pvh);
+            self.net.run(
+                &self.turned_input,
+                &mut [&mut self.pose_out[..], &mut self.turned_volume[..]],
+            )?;
+            pose_to_world(&self.pose_out, &turned, unit, &mut person.joints_raw);
+            person.turned_upright = true;
         }
         person.joints = person.joints_raw;
         person.joints_tracked = person.joints_raw;
@@ -848,4 +878,14 @@ fn bundled_models(_: &EngineOptions, _: u32) -> Result<Loaded> {
          folder of models (Rust: Models::Dir or Models::Files; C: \
          pvh_engine_options_set_model_dir)",
     ))
+}
+
+/// The network's pose output (`pose_out`, 78 values in units of `unit` metres on `grid`'s
+/// axes about its centre) in world metres.
+fn pose_to_world(pose_out: &[f32], grid: &Grid, unit: f64, out: &mut Pose) {
+    for (q, o) in pose_out.chunks_exact(3).zip(out.iter_mut()) {
+        let local = Point3::new(q[0] as f64, q[1] as f64, q[2] as f64) * unit;
+        let w = grid.grid_to_world(&local);
+        *o = [w.x as f32, w.y as f32, w.z as f32];
+    }
 }

@@ -45,6 +45,7 @@ pub mod resample;
 pub mod rig;
 pub mod skeleton;
 pub mod track;
+pub mod upright;
 mod workers;
 pub mod zoom;
 
