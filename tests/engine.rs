@@ -837,3 +837,165 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
         "{e_on:.1} mm upright against {e_off:.1}"
     );
 }
+
+/// `v` as the rotation matrix taking z onto it (Rodrigues), row-major; a vector pointing
+/// straight down gives the half turn about x. Written here apart from the engine's.
+fn turn_onto(v: [f64; 3]) -> [[f64; 3]; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let u = [v[0] / n, v[1] / n, v[2] / n];
+    let (c, s) = (u[2], (u[0] * u[0] + u[1] * u[1]).sqrt());
+    if s < 1e-12 {
+        return if c > 0.0 {
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+        } else {
+            [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+        };
+    }
+    // Axis k = z x u / |z x u| = (-u_y, u_x, 0) / s; R = I + s K + (1 - c) K^2.
+    let k = [-u[1] / s, u[0] / s, 0.0];
+    let kk = [[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]];
+    let mut r = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            let k2: f64 = (0..3).map(|m| kk[i][m] * kk[m][j]).sum();
+            r[i][j] = f64::from(u8::from(i == j)) + s * kk[i][j] + (1.0 - c) * k2;
+        }
+    }
+    r
+}
+
+/// A lying or bent-over person's track is smoothed by the LSTM on the box turned upright
+/// along the newest pose's trunk, as the network read them, and a standing person's on the
+/// box as it is: the engine's smoothed pose is what the LSTM file, run here on the track's
+/// raw poses in that frame, gives. The LSTM learnt from people standing, so on the tilted
+/// frames the turned frame is closer to the truth than the box's own.
+#[test]
+fn a_tilted_track_is_smoothed_on_the_box_turned_upright() {
+    use pvhpose::skeleton::NUM_JOINTS;
+    const LEN: usize = 8;
+    const RUNS: u64 = 14;
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        sequence: Some(SequenceConfig {
+            len: LEN,
+            fps: 30.0,
+        }),
+        scene: pvhpose_synth::sample::Scene {
+            augment: true,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let gen = Generator::new(&rig, clips, Split::TestUnseen, 23, cfg).unwrap();
+    let onnx = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../onnx");
+    let mut lstm = pvhpose::backend::load(
+        onnx.join("pvhpose-lstm-x1.onnx").as_path(),
+        &BackendOptions::default(),
+    )
+    .unwrap();
+    let scale = lstm.info().pose_scale_m() as f64;
+    let mut engine = Engine::new(
+        gen.rig(),
+        EngineOptions {
+            scale: 1,
+            ..EngineOptions::default()
+        },
+    )
+    .unwrap();
+    let box_edge = engine.options().locate.box_edge;
+    // The LSTM on `history` (oldest first) in the frame whose axes are `r`'s columns.
+    let mut smooth = |history: &[Pose], r: &[[f64; 3]; 3], unit: f64| -> Pose {
+        let o = history[history.len() - 1][0];
+        let mut input = Vec::with_capacity(history.len() * NUM_JOINTS * 3);
+        for pose in history {
+            for q in pose {
+                let w: Vec<f64> = (0..3).map(|k| (q[k] - o[k]) as f64).collect();
+                for col in 0..3 {
+                    let l: f64 = (0..3).map(|k| r[k][col] * w[k]).sum();
+                    input.push((l / unit) as f32);
+                }
+            }
+        }
+        let mut out = vec![0.0f32; NUM_JOINTS * 3];
+        lstm.run(&input, &mut [&mut out[..]]).unwrap();
+        let mut pose = [[0.0f32; 3]; NUM_JOINTS];
+        for (j, p) in pose.iter_mut().enumerate() {
+            for k in 0..3 {
+                let w: f64 = (0..3).map(|m| r[k][m] * out[3 * j + m] as f64).sum();
+                p[k] = (w * unit) as f32 + o[k];
+            }
+        }
+        pose
+    };
+    let identity = turn_onto([0.0, 0.0, 1.0]);
+    let (mut tilted, mut standing, mut worst) = (Vec::new(), 0, 0.0f64);
+    for run in 0..RUNS {
+        let samples =
+            dataset::make_range(&gen, run * LEN as u64..(run + 1) * LEN as u64, true).unwrap();
+        engine.reset();
+        let mut raw: Vec<Pose> = Vec::new();
+        for s in &samples {
+            let v = views(&gen, s);
+            let people = engine.process(&Frame::new(&v)).unwrap();
+            let Some(p) = people.first().filter(|_| people.len() == 1) else {
+                // A frame without its one person ends the track: start the run afresh.
+                engine.reset();
+                raw.clear();
+                continue;
+            };
+            if p.frames_tracked == 1 {
+                raw.clear();
+            }
+            raw.push(p.joints_raw);
+            // ring8's box is aligned with the world (z up), so grid and world agree.
+            assert_eq!(*p.grid.rotation(), nalgebra::Rotation3::identity());
+            let mut history: Vec<Pose> = raw.iter().rev().take(5).rev().copied().collect();
+            while history.len() < 5 {
+                history.insert(0, history[0]);
+            }
+            let newest = history[4];
+            let trunk: Vec<f64> = (0..3)
+                .map(|k| (newest[3][k] - newest[0][k]) as f64)
+                .collect();
+            let unit = scale * p.grid.edge() / box_edge;
+            let as_is = smooth(&history, &identity, unit);
+            let upright = smooth(&history, &turn_onto([trunk[0], trunk[1], trunk[2]]), unit);
+            let is_tilted = trunk_tilt_deg(&newest) > 35.0;
+            let expected = if is_tilted { upright } else { as_is };
+            let got = p.joints_smoothed.expect("smoothing is on");
+            worst = worst.max(mpjpe_mm(&got, &expected));
+            if is_tilted {
+                tilted.push((
+                    mpjpe_mm(&upright, &s.joints_world),
+                    mpjpe_mm(&as_is, &s.joints_world),
+                ));
+            } else {
+                standing += 1;
+            }
+        }
+    }
+    let n = tilted.len() as f64;
+    let (e_up, e_as_is) = (
+        tilted.iter().map(|t| t.0).sum::<f64>() / n,
+        tilted.iter().map(|t| t.1).sum::<f64>() / n,
+    );
+    println!(
+        "{} tilted frames smoothed upright: {e_up:.1} mm against {e_as_is:.1} on the box as it \
+         is; {standing} standing frames; the engine within {worst:.2e} mm of the LSTM run here",
+        tilted.len()
+    );
+    assert!(
+        tilted.len() >= 10 && standing >= 10,
+        "the runs hold both kinds"
+    );
+    assert!(
+        worst < 0.05,
+        "the engine's smoothing is {worst} mm from the LSTM's"
+    );
+    assert!(
+        e_up < e_as_is - 10.0,
+        "{e_up:.1} mm upright against {e_as_is:.1}"
+    );
+}

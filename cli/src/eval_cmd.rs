@@ -70,8 +70,9 @@ pub struct EvalArgs {
     /// box has the model's edge (off).
     #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
     zoom: bool,
-    /// A person whose trunk tilts far from upright is read again on a box turned upright
-    /// along it (on, the engine's default), or every person is read once (off).
+    /// A person whose trunk tilts far from upright is read again, and smoothed, on a box
+    /// turned upright along it (on, the engine's default), or every person is read once
+    /// on the rig-aligned box (off).
     #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
     upright: bool,
     /// Network backend: native, tract or ort (for a trial model with ops the native

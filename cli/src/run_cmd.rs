@@ -95,8 +95,8 @@ pub struct RunArgs {
     /// to their size, so that the network sees them at an adult's).
     #[arg(long)]
     no_zoom: bool,
-    /// Read every person once (by default a person whose trunk tilts far from upright is
-    /// read again on a box turned upright along it).
+    /// Read every person once on the rig-aligned box (by default a person whose trunk tilts
+    /// far from upright is read again, and smoothed, on a box turned upright along it).
     #[arg(long)]
     no_upright: bool,
     /// Also write each person's volume as a PLY mesh every N frames (`every:N`).

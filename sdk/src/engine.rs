@@ -128,7 +128,8 @@ pub struct EngineOptions {
     /// A small person's box shrinks to their size ([`crate::zoom`]); on by default.
     pub zoom: ZoomOptions,
     /// A person whose trunk tilts far from upright is read a second time on a box
-    /// turned upright along it ([`crate::upright`]); on by default.
+    /// turned upright along it, and the LSTM reads their track on that turn too
+    /// ([`crate::upright`]); on by default.
     pub upright: UprightOptions,
 }
 
@@ -712,8 +713,14 @@ impl Engine {
         };
         // The LSTM's frame: grid axes, origin at the newest raw pelvis, / pose_scale, and
         // for a small person's box / its factor too, so that the LSTM sees their motion
-        // at an adult's size, as the autoencoder saw their hull.
-        let rot = person.grid.rotation();
+        // at an adult's size, as the autoencoder saw their hull. A tilted person's track
+        // is read on the grid turned upright along the newest pose's trunk, as the
+        // network read them ([`crate::upright`]): the LSTM too learnt from people standing.
+        let turned = self
+            .opts
+            .upright
+            .turned(&person.grid, &track.history[HISTORY - 1]);
+        let rot = turned.as_ref().unwrap_or(&person.grid).rotation();
         let newest = track.history[HISTORY - 1][0];
         let origin = Vector3::new(newest[0] as f64, newest[1] as f64, newest[2] as f64);
         let unit = self.pose_scale * person.grid.edge() / self.front.box_edge();

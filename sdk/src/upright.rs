@@ -13,6 +13,12 @@
 //! Only the pose is read again. The volume stays the first reading's, on the box aligned
 //! with the rig's up axis, which is where every volume consumer expects it. People who stand
 //! cost nothing extra: there is no second pass for them.
+//!
+//! The LSTM learnt from people standing too. On the box's own axes it made tilted frames
+//! worse (validation's augmented poses at x1: 91.4 mm raw, 106.6 smoothed). So the engine
+//! feeds it a track whose newest pose tilts past the same threshold on the box turned
+//! upright along that pose's trunk: 89.1 mm smoothed there, and the plain adults' 46.8 mm
+//! is unchanged.
 
 use nalgebra::{Rotation3, Unit, Vector3};
 
@@ -23,7 +29,7 @@ use crate::skeleton::{Joint, Pose};
 /// When a person is read again turned upright.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UprightOptions {
-    /// Read a tilted person again upright (on by default).
+    /// Read a tilted person again upright, and smooth their track upright (on by default).
     pub enabled: bool,
     /// A trunk tilted by more than this from the box's z (degrees) triggers the second
     /// reading. 35 was chosen on the validation split's children and large adults with
