@@ -410,7 +410,8 @@ pvh_status pvh_engine_options_set_keep_facing(struct pvh_engine_options *options
 pvh_status pvh_engine_options_set_zoom(struct pvh_engine_options *options, bool zoom);
 
 // Whether a person whose trunk tilts far from upright (bent over, lying) is read a second
-// time on a box turned upright along it (on by default); off, every person is read once.
+// time on a box turned upright along it, and their track smoothed on that turn (on by
+// default); off, every person is read once and smoothed on the rig-aligned box.
 //
 // # Safety
 // `options` is NULL or live settings used by no other thread now.
