@@ -912,10 +912,9 @@ fn a_tilted_track_is_smoothed_on_the_box_turned_upright() {
         for pose in history {
             for q in pose {
                 let w: Vec<f64> = (0..3).map(|k| (q[k] - o[k]) as f64).collect();
-                for col in 0..3 {
-                    let l: f64 = (0..3).map(|k| r[k][col] * w[k]).sum();
-                    input.push((l / unit) as f32);
-                }
+                // The frame's coordinates: R^T w.
+                let local = [0, 1, 2].map(|col| (0..3).map(|k| r[k][col] * w[k]).sum::<f64>());
+                input.extend(local.map(|l| (l / unit) as f32));
             }
         }
         let mut out = vec![0.0f32; NUM_JOINTS * 3];
