@@ -273,6 +273,9 @@ int main(int argc, char **argv) {
         expect_status(pvh_engine_options_set_tolerate(o, 9), PVH_STATUS_OK, "set tolerate 9");
         expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "tolerate 9");
         expect_status(pvh_engine_options_set_tolerate(o, 1), PVH_STATUS_OK, "set tolerate 1");
+        expect_status(pvh_engine_options_set_upright_turns(o, 0), PVH_STATUS_OK, "set upright turns 0");
+        expect_status(pvh_engine_new(rig, o, &bad), PVH_STATUS_INVALID_ARGUMENT, "upright turns 0");
+        expect_status(pvh_engine_options_set_upright_turns(o, 2), PVH_STATUS_OK, "set upright turns 2");
         /* A volume floor above any person's hull: the search finds nobody. */
         expect_status(pvh_engine_options_set_max_volume(o, 20.0), PVH_STATUS_OK, "set max volume 20");
         expect_status(pvh_engine_options_set_min_volume(o, 10.0), PVH_STATUS_OK, "set min volume 10");

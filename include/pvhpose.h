@@ -417,6 +417,14 @@ pvh_status pvh_engine_options_set_zoom(struct pvh_engine_options *options, bool 
 // `options` is NULL or live settings used by no other thread now.
 pvh_status pvh_engine_options_set_upright(struct pvh_engine_options *options, bool upright);
 
+// How many times a tilted person's box is turned, each time along the trunk of the
+// reading before (default 2; checked by `pvh_engine_new`: 1 to 4). Each turn is one more
+// hull and network pass, for tilted people only.
+//
+// # Safety
+// `options` is NULL or live settings used by no other thread now.
+pvh_status pvh_engine_options_set_upright_turns(struct pvh_engine_options *options, uint32_t turns);
+
 // Most people processed per frame, largest first (1 to 64).
 //
 // # Safety

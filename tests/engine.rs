@@ -764,19 +764,20 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
     };
     let gen = Generator::new(&rig, clips, Split::TestUnseen, 21, cfg).unwrap();
     let samples = dataset::make_range(&gen, 0..48, true).unwrap();
-    let engine = |upright: bool| {
+    let engine = |upright: bool, turns: usize| {
         let o = EngineOptions {
             scale: 1,
             smoothing: false,
             upright: pvhpose::upright::UprightOptions {
                 enabled: upright,
+                turns,
                 ..Default::default()
             },
             ..EngineOptions::default()
         };
         Engine::new(gen.rig(), o).unwrap()
     };
-    let (mut on, mut off) = (engine(true), engine(false));
+    let (mut on, mut once, mut off) = (engine(true, 2), engine(true, 1), engine(false, 2));
     let (mut tilted, mut standing) = (Vec::new(), 0);
     for s in &samples {
         let tilt = trunk_tilt_deg(&s.joints_world);
@@ -790,11 +791,15 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
             s.joints_world[0][2] as f64,
         );
         // Independent frames: no track carries over.
-        on.reset();
-        off.reset();
-        on.process(&Frame::new(&v)).unwrap();
-        off.process(&Frame::new(&v)).unwrap();
-        let (Some(a), Some(b)) = (on.person_at(&pelvis), off.person_at(&pelvis)) else {
+        for e in [&mut on, &mut once, &mut off] {
+            e.reset();
+            e.process(&Frame::new(&v)).unwrap();
+        }
+        let (Some(a), Some(b), Some(c)) = (
+            on.person_at(&pelvis),
+            off.person_at(&pelvis),
+            once.person_at(&pelvis),
+        ) else {
             continue;
         };
         assert!(!b.turned_upright);
@@ -808,6 +813,7 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
                 a.turned_upright,
                 mpjpe_mm(&a.joints_raw, &s.joints_world),
                 mpjpe_mm(&b.joints_raw, &s.joints_world),
+                mpjpe_mm(&c.joints_raw, &s.joints_world),
             ));
             // The volume is the first reading's either way.
             assert_eq!(a.volume(), b.volume());
@@ -815,13 +821,14 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
     }
     let n = tilted.len() as f64;
     let turned = tilted.iter().filter(|t| t.0).count();
-    let (e_on, e_off) = (
+    let (e_on, e_off, e_once) = (
         tilted.iter().map(|t| t.1).sum::<f64>() / n,
         tilted.iter().map(|t| t.2).sum::<f64>() / n,
+        tilted.iter().map(|t| t.3).sum::<f64>() / n,
     );
     println!(
-        "{} tilted frames ({turned} read again): {e_on:.1} mm against {e_off:.1} read once; \
-         {standing} standing frames read once",
+        "{} tilted frames ({turned} read again): {e_on:.1} mm with two turns, {e_once:.1} with \
+         one, against {e_off:.1} read once; {standing} standing frames read once",
         tilted.len()
     );
     assert!(
@@ -835,6 +842,10 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
     assert!(
         e_on < e_off - 20.0,
         "{e_on:.1} mm upright against {e_off:.1}"
+    );
+    assert!(
+        e_on < e_once,
+        "{e_on:.1} mm with two turns against {e_once:.1} with one"
     );
 }
 

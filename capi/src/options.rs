@@ -284,6 +284,26 @@ pub unsafe extern "C" fn pvh_engine_options_set_upright(
     }
 }
 
+/// How many times a tilted person's box is turned, each time along the trunk of the
+/// reading before (default 2; checked by `pvh_engine_new`: 1 to 4). Each turn is one more
+/// hull and network pass, for tilted people only.
+///
+/// # Safety
+/// `options` is NULL or live settings used by no other thread now.
+#[no_mangle]
+pub unsafe extern "C" fn pvh_engine_options_set_upright_turns(
+    options: *mut pvh_engine_options,
+    turns: u32,
+) -> pvh_status {
+    // SAFETY: the caller's contract above.
+    unsafe {
+        with(options, |o| {
+            o.upright.turns = turns as usize;
+            Ok(())
+        })
+    }
+}
+
 /// Most people processed per frame, largest first (1 to 64).
 ///
 /// # Safety
@@ -455,6 +475,7 @@ mod tests {
                 (pvh_engine_options_set_keep_facing(o, true), "keep_facing"),
                 (pvh_engine_options_set_zoom(o, false), "zoom"),
                 (pvh_engine_options_set_upright(o, false), "upright"),
+                (pvh_engine_options_set_upright_turns(o, 3), "upright_turns"),
             ] {
                 assert_eq!(set, pvh_status::PVH_STATUS_OK, "{field}");
             }
@@ -465,6 +486,7 @@ mod tests {
             assert!((*o).options.keep_facing);
             assert!(!(*o).options.zoom.enabled);
             assert!(!(*o).options.upright.enabled);
+            assert_eq!((*o).options.upright.turns, 3);
             assert_eq!((*o).options.combine, sdk::Combine::Robust { tolerate: 2 });
             pvh_engine_options_set_tolerate(o, 0);
             assert_eq!((*o).options.combine, sdk::Combine::Product);

@@ -166,6 +166,8 @@ pub struct EvalConfig {
     pub zoom: bool,
     /// A tilted person is read again turned upright ([`EngineOptions::upright`]).
     pub upright: bool,
+    /// How many times their box is turned ([`pvhpose::upright::UprightOptions::turns`]).
+    pub upright_turns: usize,
     /// Which backend runs the networks.
     pub backend: BackendKind,
     /// Threads for the data engine, the PVH and the networks.
@@ -203,6 +205,7 @@ impl EvalConfig {
             keep_facing: false,
             zoom: true,
             upright: true,
+            upright_turns: pvhpose::upright::UprightOptions::default().turns,
             backend: BackendKind::default(),
             threads: 2,
             scene: None,
@@ -442,6 +445,8 @@ pub struct Report {
     pub zoom: bool,
     /// Whether tilted people were read again upright ([`EvalConfig::upright`]).
     pub upright: bool,
+    /// How many times their box was turned ([`EvalConfig::upright_turns`]).
+    pub upright_turns: usize,
     /// Frames per split.
     pub frames: usize,
     /// The splits.
@@ -893,6 +898,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                         },
                         upright: pvhpose::upright::UprightOptions {
                             enabled: cfg.upright,
+                            turns: cfg.upright_turns,
                             ..Default::default()
                         },
                         threads: cfg.threads,
@@ -1058,6 +1064,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         keep_facing: cfg.keep_facing,
         zoom: cfg.zoom,
         upright: cfg.upright,
+        upright_turns: cfg.upright_turns,
         frames: cfg.frames,
         splits: infos,
         rows,
@@ -1220,9 +1227,13 @@ pub fn markdown(r: &Report) -> String {
             "every box at the model's edge"
         },
         if r.upright {
-            "tilted people read again upright"
+            format!(
+                "tilted people read again upright ({} turn{})",
+                r.upright_turns,
+                if r.upright_turns == 1 { "" } else { "s" }
+            )
         } else {
-            "every person read once"
+            "every person read once".into()
         }
     );
     o += "MPJPE: mean per-joint position error, mm (26 joints; H36M-17: the Human3.6M 17-joint \

@@ -75,6 +75,10 @@ pub struct EvalArgs {
     /// on the rig-aligned box (off).
     #[arg(long, default_value = "on", action = clap::ArgAction::Set, value_parser = crate::motion_args::parse_on_off)]
     upright: bool,
+    /// How many times a tilted person's box is turned, each time along the last reading's
+    /// trunk (1 to 4; default: the engine's, 2).
+    #[arg(long, default_value_t = pvhpose::upright::UprightOptions::default().turns)]
+    upright_turns: usize,
     /// Network backend: native, tract or ort (for a trial model with ops the native
     /// executor does not run); default: the engine's for this CPU.
     #[arg(long, value_enum)]
@@ -133,6 +137,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         keep_facing: a.keep_facing,
         zoom: a.zoom,
         upright: a.upright,
+        upright_turns: a.upright_turns,
         backend: match a.backend {
             Some(b) => b.runnable()?,
             None => pvhpose::BackendKind::default(),

@@ -668,7 +668,10 @@ impl Engine {
         let unit = self.pose_scale * zoom;
         pose_to_world(&self.pose_out, &grid, unit, &mut person.joints_raw);
         person.turned_upright = false;
-        if let Some(turned) = self.opts.upright.turned(&grid, &person.joints_raw) {
+        // Each turn lays the rig-aligned box's z along the last reading's trunk.
+        let mut next = self.opts.upright.turned(&grid, &person.joints_raw);
+        let mut turns = 0;
+        while let Some(turned) = next {
             let (pvh, turned_cue) = self
                 .turned_input
                 .split_at_mut_checked(INPUT_RES.pow(3))
@@ -683,6 +686,10 @@ impl Engine {
             )?;
             pose_to_world(&self.pose_out, &turned, unit, &mut person.joints_raw);
             person.turned_upright = true;
+            turns += 1;
+            next = (turns < self.opts.upright.turns)
+                .then(|| crate::upright::along_trunk(&grid, &person.joints_raw, 0.0))
+                .flatten();
         }
         person.joints = person.joints_raw;
         person.joints_tracked = person.joints_raw;

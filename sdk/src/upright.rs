@@ -10,6 +10,11 @@
 //! pose. The PVH is made from the views on any grid, so the turned box is exact: nothing is
 //! resampled.
 //!
+//! The first reading's trunk is off by 13-19 degrees on lying people, so the turned box is
+//! off by as much. The pose read on it is nearer the truth, and so is its trunk: the engine
+//! turns the box again along that one ([`UprightOptions::turns`]), from the rig-aligned box
+//! each time.
+//!
 //! Only the pose is read again. The volume stays the first reading's, on the box aligned
 //! with the rig's up axis, which is where every volume consumer expects it. People who stand
 //! cost nothing extra: there is no second pass for them.
@@ -36,25 +41,42 @@ pub struct UprightOptions {
     /// augmented poses (600 frames, x1): 127.5 mm with no second reading, 97.9 at 45,
     /// 91.4 at 35 and 91.3 at 25. The plain adults' frames stayed at 51.2 mm throughout.
     pub min_tilt_deg: f64,
+    /// How many times a tilted person's box is turned, each time along the trunk of the
+    /// reading before (1 to [`MAX_TURNS`]); each turn is one more PVH and network pass, for
+    /// tilted people only. 2 was chosen on the same validation frames (raw / + LSTM): 91.4 /
+    /// 89.1 mm with one turn, 85.4 / 82.5 with two, 85.2 / 82.3 with three; the plain
+    /// adults' 51.2 / 46.8 mm was the same with one or two.
+    pub turns: usize,
 }
+
+/// The most turns [`UprightOptions::turns`] takes: a third turn gained 0.2 mm over a second.
+pub const MAX_TURNS: usize = 4;
 
 impl Default for UprightOptions {
     fn default() -> Self {
         UprightOptions {
             enabled: true,
             min_tilt_deg: 35.0,
+            turns: 2,
         }
     }
 }
 
 impl UprightOptions {
-    /// Refuses a threshold that is not an angle in [0, 180).
+    /// Refuses a threshold that is not an angle in [0, 180), and a number of turns outside
+    /// 1 to [`MAX_TURNS`].
     pub fn check(&self) -> Result<()> {
         let t = self.min_tilt_deg;
         if !(t.is_finite() && (0.0..180.0).contains(&t)) {
             return Err(Error::arg(
                 "upright.min_tilt_deg",
                 format!("{t}; expected degrees in [0, 180)"),
+            ));
+        }
+        if !(1..=MAX_TURNS).contains(&self.turns) {
+            return Err(Error::arg(
+                "upright.turns",
+                format!("{}; expected 1 to {MAX_TURNS}", self.turns),
             ));
         }
         Ok(())
@@ -68,34 +90,42 @@ impl UprightOptions {
         if !self.enabled {
             return None;
         }
-        let (p, n) = (pose[Joint::Pelvis as usize], pose[Joint::Neck as usize]);
-        let world = Vector3::new(
-            (n[0] - p[0]) as f64,
-            (n[1] - p[1]) as f64,
-            (n[2] - p[2]) as f64,
-        );
-        let local = grid.rotation().inverse_transform_vector(&world);
-        let len = local.norm();
-        if !(len.is_finite() && len > 1e-6) {
-            return None;
-        }
-        let tilt = (local.z / len).clamp(-1.0, 1.0).acos().to_degrees();
-        if tilt <= self.min_tilt_deg {
-            return None;
-        }
-        // The shortest turn taking z onto the trunk; a trunk pointing straight down
-        // (no unique shortest turn) turns half a revolution about x.
-        let turn = Rotation3::rotation_between(&Vector3::z(), &local).unwrap_or_else(|| {
-            Rotation3::from_axis_angle(&Unit::new_unchecked(Vector3::x()), std::f64::consts::PI)
-        });
-        Grid::new(
-            grid.center(),
-            grid.edge(),
-            grid.res(),
-            grid.rotation() * turn,
-        )
-        .ok()
+        along_trunk(grid, pose, self.min_tilt_deg)
     }
+}
+
+/// `grid` turned about its centre so that its z lies along the trunk of `pose` (world
+/// metres), when that trunk tilts from `grid`'s z by more than `min_tilt_deg` (0: whenever
+/// it tilts at all). None for a pose with no trunk to speak of (a zero-length or
+/// non-finite pelvis-to-neck vector).
+pub fn along_trunk(grid: &Grid, pose: &Pose, min_tilt_deg: f64) -> Option<Grid> {
+    let (p, n) = (pose[Joint::Pelvis as usize], pose[Joint::Neck as usize]);
+    let world = Vector3::new(
+        (n[0] - p[0]) as f64,
+        (n[1] - p[1]) as f64,
+        (n[2] - p[2]) as f64,
+    );
+    let local = grid.rotation().inverse_transform_vector(&world);
+    let len = local.norm();
+    if !(len.is_finite() && len > 1e-6) {
+        return None;
+    }
+    let tilt = (local.z / len).clamp(-1.0, 1.0).acos().to_degrees();
+    if tilt <= min_tilt_deg {
+        return None;
+    }
+    // The shortest turn taking z onto the trunk; a trunk pointing straight down
+    // (no unique shortest turn) turns half a revolution about x.
+    let turn = Rotation3::rotation_between(&Vector3::z(), &local).unwrap_or_else(|| {
+        Rotation3::from_axis_angle(&Unit::new_unchecked(Vector3::x()), std::f64::consts::PI)
+    });
+    Grid::new(
+        grid.center(),
+        grid.edge(),
+        grid.res(),
+        grid.rotation() * turn,
+    )
+    .ok()
 }
 
 #[cfg(test)]
@@ -188,7 +218,7 @@ mod tests {
     }
 
     #[test]
-    fn bad_thresholds_are_refused() {
+    fn bad_thresholds_and_turns_are_refused() {
         for t in [-1.0, 180.0, f64::NAN, f64::INFINITY] {
             let o = UprightOptions {
                 min_tilt_deg: t,
@@ -196,6 +226,29 @@ mod tests {
             };
             assert!(o.check().is_err(), "{t}");
         }
+        for turns in [0, MAX_TURNS + 1] {
+            let o = UprightOptions {
+                turns,
+                ..UprightOptions::default()
+            };
+            assert!(o.check().is_err(), "{turns} turns");
+        }
         assert!(UprightOptions::default().check().is_ok());
+    }
+
+    #[test]
+    fn a_later_turn_follows_any_tilt_from_the_rig_aligned_box() {
+        // 10 degrees: no first turn at the default threshold, but a later turn (threshold
+        // 0) lays z along it, measured from the box it is given.
+        let g = grid();
+        let a = 10f32.to_radians();
+        let neck = [0.0, 0.5 * a.sin(), 0.5 * a.cos()];
+        assert_eq!(UprightOptions::default().turned(&g, &trunk(neck)), None);
+        let t = along_trunk(&g, &trunk(neck), 0.0).expect("any tilt turns");
+        let axis = t.rotation() * Vector3::z();
+        let want = Vector3::new(neck[0] as f64, neck[1] as f64, neck[2] as f64).normalize();
+        assert!((axis - want).norm() < 1e-9);
+        // Already along the trunk: nothing to turn.
+        assert_eq!(along_trunk(&g, &trunk([0.0, 0.0, 0.5]), 0.0), None);
     }
 }
