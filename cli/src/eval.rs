@@ -168,6 +168,9 @@ pub struct EvalConfig {
     pub upright: bool,
     /// How many times their box is turned ([`pvhpose::upright::UprightOptions::turns`]).
     pub upright_turns: usize,
+    /// The trunk's tilt that turns it, degrees
+    /// ([`pvhpose::upright::UprightOptions::min_tilt_deg`]).
+    pub upright_min_tilt_deg: f64,
     /// Which backend runs the networks.
     pub backend: BackendKind,
     /// Threads for the data engine, the PVH and the networks.
@@ -206,6 +209,7 @@ impl EvalConfig {
             zoom: true,
             upright: true,
             upright_turns: pvhpose::upright::UprightOptions::default().turns,
+            upright_min_tilt_deg: pvhpose::upright::UprightOptions::default().min_tilt_deg,
             backend: BackendKind::default(),
             threads: 2,
             scene: None,
@@ -447,6 +451,8 @@ pub struct Report {
     pub upright: bool,
     /// How many times their box was turned ([`EvalConfig::upright_turns`]).
     pub upright_turns: usize,
+    /// The tilt that turned it, degrees ([`EvalConfig::upright_min_tilt_deg`]).
+    pub upright_min_tilt_deg: f64,
     /// Frames per split.
     pub frames: usize,
     /// The splits.
@@ -899,7 +905,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
                         upright: pvhpose::upright::UprightOptions {
                             enabled: cfg.upright,
                             turns: cfg.upright_turns,
-                            ..Default::default()
+                            min_tilt_deg: cfg.upright_min_tilt_deg,
                         },
                         threads: cfg.threads,
                         locate: pvhpose::locate::LocateOptions {
@@ -1065,6 +1071,7 @@ pub fn run(cfg: &EvalConfig, progress: &mut dyn FnMut(usize, usize)) -> Result<R
         zoom: cfg.zoom,
         upright: cfg.upright,
         upright_turns: cfg.upright_turns,
+        upright_min_tilt_deg: cfg.upright_min_tilt_deg,
         frames: cfg.frames,
         splits: infos,
         rows,
@@ -1228,7 +1235,8 @@ pub fn markdown(r: &Report) -> String {
         },
         if r.upright {
             format!(
-                "tilted people read again upright ({} turn{})",
+                "people tilted over {} degrees read again upright ({} turn{})",
+                r.upright_min_tilt_deg,
                 r.upright_turns,
                 if r.upright_turns == 1 { "" } else { "s" }
             )

@@ -79,6 +79,10 @@ pub struct EvalArgs {
     /// trunk (1 to 4; default: the engine's, 2).
     #[arg(long, default_value_t = pvhpose::upright::UprightOptions::default().turns)]
     upright_turns: usize,
+    /// The trunk's tilt from the box's z, degrees, above which a person is turned upright
+    /// (at least 0, below 180; default: the engine's, 35).
+    #[arg(long, default_value_t = pvhpose::upright::UprightOptions::default().min_tilt_deg)]
+    upright_min_tilt: f64,
     /// Network backend: native, tract or ort (for a trial model with ops the native
     /// executor does not run); default: the engine's for this CPU.
     #[arg(long, value_enum)]
@@ -138,6 +142,7 @@ pub fn run(a: EvalArgs) -> CliResult {
         zoom: a.zoom,
         upright: a.upright,
         upright_turns: a.upright_turns,
+        upright_min_tilt_deg: a.upright_min_tilt,
         backend: match a.backend {
             Some(b) => b.runnable()?,
             None => pvhpose::BackendKind::default(),
