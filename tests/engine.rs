@@ -778,6 +778,7 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
         Engine::new(gen.rig(), o).unwrap()
     };
     let (mut on, mut once, mut off) = (engine(true, 2), engine(true, 1), engine(false, 2));
+    let min_tilt = pvhpose::upright::UprightOptions::default().min_tilt_deg;
     let (mut tilted, mut standing) = (Vec::new(), 0);
     for s in &samples {
         let tilt = trunk_tilt_deg(&s.joints_world);
@@ -803,7 +804,7 @@ fn a_tilted_person_is_read_again_upright_and_closer() {
             continue;
         };
         assert!(!b.turned_upright);
-        if tilt < 15.0 && trunk_tilt_deg(&b.joints_raw) < 35.0 {
+        if tilt < 15.0 && trunk_tilt_deg(&b.joints_raw) < min_tilt {
             assert!(!a.turned_upright, "a standing person is read once");
             assert_eq!(a.joints_raw, b.joints_raw);
             assert_eq!(a.volume(), b.volume());
@@ -940,6 +941,7 @@ fn a_tilted_track_is_smoothed_on_the_box_turned_upright() {
         pose
     };
     let identity = turn_onto([0.0, 0.0, 1.0]);
+    let min_tilt = pvhpose::upright::UprightOptions::default().min_tilt_deg;
     let (mut tilted, mut standing, mut worst) = (Vec::new(), 0, 0.0f64);
     for run in 0..RUNS {
         let samples =
@@ -972,7 +974,7 @@ fn a_tilted_track_is_smoothed_on_the_box_turned_upright() {
             let unit = scale * p.grid.edge() / box_edge;
             let as_is = smooth(&history, &identity, unit);
             let upright = smooth(&history, &turn_onto([trunk[0], trunk[1], trunk[2]]), unit);
-            let is_tilted = trunk_tilt_deg(&newest) > 35.0;
+            let is_tilted = trunk_tilt_deg(&newest) > min_tilt;
             let expected = if is_tilted { upright } else { as_is };
             let got = p.joints_smoothed.expect("smoothing is on");
             worst = worst.max(mpjpe_mm(&got, &expected));

@@ -80,7 +80,7 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = pvhpose::upright::UprightOptions::default().turns)]
     upright_turns: usize,
     /// The trunk's tilt from the box's z, degrees, above which a person is turned upright
-    /// (at least 0, below 180; default: the engine's, 35).
+    /// (at least 0, below 180; default: the engine's, 25).
     #[arg(long, default_value_t = pvhpose::upright::UprightOptions::default().min_tilt_deg)]
     upright_min_tilt: f64,
     /// Network backend: native, tract or ort (for a trial model with ops the native

@@ -22,8 +22,8 @@
 //! The LSTM learnt from people standing too. On the box's own axes it made tilted frames
 //! worse (validation's augmented poses at x1: 91.4 mm raw, 106.6 smoothed). So the engine
 //! feeds it a track whose newest pose tilts past the same threshold on the box turned
-//! upright along that pose's trunk: 89.1 mm smoothed there, and the plain adults' 46.8 mm
-//! is unchanged.
+//! upright along that pose's trunk: 89.1 mm smoothed there (a threshold of 35 degrees, one
+//! turn), and the plain adults' 46.8 mm is unchanged.
 
 use nalgebra::{Rotation3, Unit, Vector3};
 
@@ -37,9 +37,11 @@ pub struct UprightOptions {
     /// Read a tilted person again upright, and smooth their track upright (on by default).
     pub enabled: bool,
     /// A trunk tilted by more than this from the box's z (degrees) triggers the second
-    /// reading. 35 was chosen on the validation split's children and large adults with
-    /// augmented poses (600 frames, x1): 127.5 mm with no second reading, 97.9 at 45,
-    /// 91.4 at 35 and 91.3 at 25. The plain adults' frames stayed at 51.2 mm throughout.
+    /// reading, and the LSTM's turned box. Chosen on the validation split's children and
+    /// large adults with augmented poses (600 frames, x1, raw): 127.5 mm with no second
+    /// reading; with one turn 97.9 at 45, 91.4 at 35 and 91.3 at 25; with two turns 85.4 /
+    /// 82.5 mm (raw / + LSTM) at 35 and 84.9 / 80.9 at 25. The plain adults' frames stayed
+    /// at 51.2 / 46.8 mm throughout.
     pub min_tilt_deg: f64,
     /// How many times a tilted person's box is turned, each time along the trunk of the
     /// reading before (1 to [`MAX_TURNS`]); each turn is one more PVH and network pass, for
@@ -56,7 +58,7 @@ impl Default for UprightOptions {
     fn default() -> Self {
         UprightOptions {
             enabled: true,
-            min_tilt_deg: 35.0,
+            min_tilt_deg: 25.0,
             turns: 2,
         }
     }
@@ -154,8 +156,8 @@ mod tests {
     fn a_standing_person_is_read_once() {
         let o = UprightOptions::default();
         assert_eq!(o.turned(&grid(), &trunk([0.0, 0.0, 0.5])), None);
-        // 30 degrees of lean is within the default 35.
-        let lean = 30f32.to_radians();
+        // 20 degrees of lean is within the default 25.
+        let lean = 20f32.to_radians();
         assert_eq!(
             o.turned(&grid(), &trunk([0.5 * lean.sin(), 0.0, 0.5 * lean.cos()])),
             None
@@ -173,7 +175,7 @@ mod tests {
         ] {
             let t = UprightOptions::default()
                 .turned(&g, &trunk(neck))
-                .expect("tilted beyond 35 degrees");
+                .expect("tilted beyond 25 degrees");
             let axis = t.rotation() * Vector3::z();
             let want = Vector3::new(neck[0] as f64, neck[1] as f64, neck[2] as f64).normalize();
             assert!((axis - want).norm() < 1e-9, "{neck:?}: z goes to {axis:?}");
