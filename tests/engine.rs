@@ -42,6 +42,24 @@ fn mpjpe_mm(a: &Pose, b: &Pose) -> f64 {
         * 1000.0
 }
 
+/// The data engine on `ring8` over the held-out clips (test-unseen), with the 32^3 truth:
+/// runs of `sequence` frames at 30 fps (independent frames for `None`), poses augmented
+/// (bent, tilted, lying) when asked.
+fn held_out_generator(seed: u64, sequence: Option<usize>, augment: bool) -> Generator {
+    let rig = rigs::preset("ring8").unwrap();
+    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
+    let cfg = SampleConfig {
+        truth_res: vec![32],
+        sequence: sequence.map(|len| SequenceConfig { len, fps: 30.0 }),
+        scene: pvhpose_synth::sample::Scene {
+            augment,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    Generator::new(&rig, clips, Split::TestUnseen, seed, cfg).unwrap()
+}
+
 #[test]
 fn held_out_clip_within_the_model_card_bound_with_stable_tracks() {
     let (gen, samples) = clip_frames(16);
@@ -455,17 +473,7 @@ fn search_near_the_tracks_finds_what_the_full_search_finds() {
 #[test]
 fn two_people_each_found_tracked_and_posed() {
     const LEN: usize = 6;
-    let rig = rigs::preset("ring8").unwrap();
-    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: LEN,
-            fps: 30.0,
-        }),
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, 12, cfg).unwrap();
+    let gen = held_out_generator(12, Some(LEN), false);
     // The first pair of sequences whose people stand at least 1.4 m apart.
     let starts: Vec<Sample> = (0..12u64)
         .map(|s| {
@@ -752,17 +760,7 @@ fn trunk_tilt_deg(pose: &Pose) -> f64 {
 /// truth than the first; a person standing is read once, and exactly as with the turn off.
 #[test]
 fn a_tilted_person_is_read_again_upright_and_closer() {
-    let rig = rigs::preset("ring8").unwrap();
-    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        scene: pvhpose_synth::sample::Scene {
-            augment: true,
-            ..Default::default()
-        },
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, 21, cfg).unwrap();
+    let gen = held_out_generator(21, None, true);
     let samples = dataset::make_range(&gen, 0..48, true).unwrap();
     let engine = |upright: bool, turns: usize| {
         let o = EngineOptions {
@@ -886,21 +884,7 @@ fn a_tilted_track_is_smoothed_on_the_box_turned_upright() {
     use pvhpose::skeleton::NUM_JOINTS;
     const LEN: usize = 8;
     const RUNS: u64 = 14;
-    let rig = rigs::preset("ring8").unwrap();
-    let clips = dataset::load_clips(&data("mocap"), Split::TestUnseen).unwrap();
-    let cfg = SampleConfig {
-        truth_res: vec![32],
-        sequence: Some(SequenceConfig {
-            len: LEN,
-            fps: 30.0,
-        }),
-        scene: pvhpose_synth::sample::Scene {
-            augment: true,
-            ..Default::default()
-        },
-        ..Default::default()
-    };
-    let gen = Generator::new(&rig, clips, Split::TestUnseen, 23, cfg).unwrap();
+    let gen = held_out_generator(23, Some(LEN), true);
     let onnx = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../onnx");
     let mut lstm = pvhpose::backend::load(
         onnx.join("pvhpose-lstm-x1.onnx").as_path(),

@@ -4,24 +4,13 @@ mean change in raw MPJPE and how many got worse. A bent-over person's legs stay 
 tilted whole has them along the trunk.
 
 Usage: python turned_by_legs.py BEFORE/people.jsonl AFTER/people.jsonl"""
-import json
 import sys
 
 import numpy as np
 
+from reading_choice import load
+
 PELVIS, L_ANKLE, R_ANKLE, NECK = 0, 20, 24, 3
-
-
-def load(path):
-    out = {}
-    for line in open(path):
-        r = json.loads(line)
-        if not r["people"] or "error_mm" not in r:
-            continue
-        t = np.array(r["truth"])
-        p = min(r["people"], key=lambda q: np.linalg.norm(np.array(q["joints_raw"])[0] - t[0]))
-        out[r["frame"]] = (np.linalg.norm(np.array(p["joints_raw"]) - t, axis=1).mean() * 1000, t)
-    return out
 
 
 def tilt(v):
@@ -33,7 +22,7 @@ rows = []
 for i in sorted(set(a) & set(b)):
     if abs(a[i][0] - b[i][0]) <= 1e-3:
         continue
-    t = a[i][1]
+    t = a[i][2]
     legs = t[PELVIS] - (t[L_ANKLE] + t[R_ANKLE]) / 2
     rows.append((tilt(legs), tilt(t[NECK] - t[PELVIS]), b[i][0] - a[i][0]))
 r = np.array(rows)
